@@ -105,6 +105,23 @@ struct MeshContactForce {
   double overlap = 0.0;  ///< m
 };
 
+/// One contact of a particle with a capsule (beam) wall at the last force evaluation.
+struct CapsuleContactForce {
+  std::int32_t chain = 0;    ///< index into Scene::capsules
+  std::int32_t segment = 0;  ///< index into CapsuleChain::segments
+  std::int64_t particle = 0;
+  /// The mid-overlap point where the force acts on the capsule, m; the closest point of the
+  /// element's axis to the particle centre and its axis parameter t in [0, 1] from node a to b
+  /// (for the beam's nodal loads, Eqs. 21-23: the force at `point`, whose moment about the axis
+  /// is (point - axis_point) x force, plus `torque`).
+  Vec3 point;
+  Vec3 axis_point;
+  double axis_parameter = 0.0;
+  Vec3 force;   ///< on the capsule, N (the particle receives the negative)
+  Vec3 torque;  ///< couple on the capsule besides the force at `point` (rolling resistance), N m
+  double overlap = 0.0;  ///< m
+};
+
 class Backend {
  public:
   virtual ~Backend() = default;
@@ -138,6 +155,24 @@ class Backend {
   /// contact order. Backends without mesh walls throw BackendUnavailableError.
   virtual std::vector<MeshContactForce> mesh_contacts() const {
     throw BackendUnavailableError(name() + ": triangle-mesh walls are not supported by this backend");
+  }
+  /// Moves capsule chain `chain` (index into Scene::capsules): its nodes are at `positions` with
+  /// velocities `velocities` and angular velocities `angular_velocities` (m, m/s, rad/s, one per
+  /// node) at every force evaluation from the next step on, until changed (as set_mesh_motion).
+  /// Backends without capsule walls throw BackendUnavailableError.
+  virtual void set_capsule_motion(std::size_t chain, const std::vector<Vec3>& positions,
+                                  const std::vector<Vec3>& velocities,
+                                  const std::vector<Vec3>& angular_velocities) {
+    (void)chain;
+    (void)positions;
+    (void)velocities;
+    (void)angular_velocities;
+    throw BackendUnavailableError(name() + ": capsule (beam) walls are not supported by this backend");
+  }
+  /// The particle-capsule contacts of the last force evaluation, in particle order, then chain,
+  /// then contact order. Backends without capsule walls throw BackendUnavailableError.
+  virtual std::vector<CapsuleContactForce> capsule_contacts() const {
+    throw BackendUnavailableError(name() + ": capsule (beam) walls are not supported by this backend");
   }
 };
 

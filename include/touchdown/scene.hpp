@@ -138,6 +138,24 @@ struct TriangleMesh {
   std::vector<Vec3> vertex_velocities;
 };
 
+/// Struts as the soil sees them (docs/theory/coupling.md section 2): a chain of beam elements,
+/// each the capsule of its segment between two nodes swept by the tube's outer radius. The scene
+/// gives the initial node positions; a coupled solver moves the nodes every step through
+/// Backend::set_capsule_motion() and reads the contact forces back with
+/// Backend::capsule_contacts(). A point touched by two elements of one chain (at a shared node)
+/// counts once (is_genuine_polyline_contact in include/touchdown/contact/sphere_capsule.hpp).
+struct CapsuleChain {
+  std::string name;
+  std::vector<Vec3> nodes;  ///< initial node positions, m
+  /// Node numbers (a, b) of each element; elements sharing a node are neighbours along the strut.
+  std::vector<std::array<std::int32_t, 2>> segments;
+  std::vector<double> radii;  ///< outer radius of each element's tube, m (one per segment)
+  int material = 0;           ///< index into Scene::materials
+  /// Initial node velocities (m/s) and angular velocities (rad/s); empty: at rest.
+  std::vector<Vec3> node_velocities;
+  std::vector<Vec3> node_angular_velocities;
+};
+
 struct Scene {
   std::vector<Material> materials;
   std::vector<MaterialPairOverride> pair_overrides;
@@ -154,6 +172,8 @@ struct Scene {
   LysmerBoundary absorbing_boundary;
   /// Triangle-mesh walls (none by default; backends without them reject a scene that has any).
   std::vector<TriangleMesh> meshes;
+  /// Capsule (beam) walls (none by default; backends without them reject a scene that has any).
+  std::vector<CapsuleChain> capsules;
   /// Rigid bodies, joints, spring-dampers and honeycomb buffers (none by default; simulated by
   /// touchdown::mbd::MultibodySystem, docs/theory/multibody.md). Its gravity is Scene::gravity.
   mbd::MultibodyDescription multibody;
