@@ -42,8 +42,10 @@ const std::vector<Variant>& variants() {
       {"cpu_2_threads", BackendKind::cpu, 2, Precision::double_precision, 1e-12,
        "the reference is bitwise independent of the thread count (fixed-order reductions)"},
       {"cuda_double", BackendKind::cuda, 0, Precision::double_precision, 1e-8,
-       "device code contracts multiply-adds (FMA), changing the last bits of every force; "
-       "dense-bed dynamics amplify that by about 1e3-1e4 over the checkpoints used here"},
+       "the device kernels are built with -fmad=false and the reference's operation order, so "
+       "particle states agree to the last bit (docs/verification/cuda.md), but block reductions "
+       "(plane forces, energies) sum in another order: a few ulps that dense-bed dynamics could "
+       "amplify by about 1e3-1e4 over the checkpoints used here"},
       {"cuda_mixed", BackendKind::cuda, 0, Precision::mixed, 5e-2,
        "float contact law, velocities and history: a few 1e-7 per step (docs/verification/"
        "cuda.md). Measured on the emulated kernels: periodic beds 3e-7 .. 1.2e-5 over 60 steps; "
