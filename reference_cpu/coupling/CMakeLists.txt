@@ -17,7 +17,3 @@ target_link_libraries(touchdown_coupling
 # added after this folder.
 target_link_libraries(touchdown_coupling PUBLIC touchdown_backends)
 
-# A quick earth_validation-style landing on four small soil patches (docs/verification/coupling.md).
-add_executable(touchdown_landing_demo landing_demo.cpp)
-target_link_libraries(touchdown_landing_demo PRIVATE touchdown_coupling CLI11::CLI11 fmt::fmt
-                      touchdown_warnings)
