@@ -142,7 +142,7 @@ void print_scene(const io::SceneFile& f, const std::string& backend_memory,
                "stability is not guaranteed (step_fraction_of_rayleigh 0.1 is safe for beds)\n");
   }
   fmt::print("  end time         {:g} s = {} steps\n", s.time.end_time, io::total_steps(s));
-  const io::MemoryEstimate m = io::estimate_memory(f);
+  const io::MemoryEstimate m = io::estimate_memory(f, bond_step.bonds);
   fmt::print(
       "  output           a frame every {:g} s ({} frames), a history row every {:g} s "
       "({} rows)\n",

@@ -254,13 +254,17 @@ RunResult run_scene(Backend& backend, const SceneFile& scene, RunWriter& writer,
   return result;
 }
 
-MemoryEstimate estimate_memory(const SceneFile& scene) {
+MemoryEstimate estimate_memory(const SceneFile& scene, std::size_t bond_count) {
   MemoryEstimate m;
   const auto n = static_cast<double>(scene.scene.particles.size());
   const FrameFields& f = scene.output.fields;
   const int vectors = 1 + (f.velocity ? 1 : 0) + (f.angular_velocity ? 1 : 0) + (f.force ? 1 : 0) +
                       (f.torque ? 1 : 0);
-  m.frame_bytes = n * (8.0 + 4.0 + 8.0 + 24.0 * vectors);
+  // A bond in a frame (run_writer.cpp, write_bonds): its pair (2 x int64), normal, shear force
+  // and bending moment (3 x Vec3) and six scalars.
+  constexpr double bytes_per_bond = 2.0 * 8.0 + 3.0 * 24.0 + 6.0 * 8.0;
+  m.frame_bytes = n * (8.0 + 4.0 + 8.0 + 24.0 * vectors) +
+                  bytes_per_bond * static_cast<double>(bond_count);
   const double dt = scene.scene.time.step;
   const std::int64_t total = total_steps(scene.scene);
   m.frames = total / steps_per_interval(scene.output.frame_interval, dt) + 2;

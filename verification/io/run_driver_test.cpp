@@ -228,5 +228,13 @@ TEST(MemoryEstimate, RunFileSizeScalesWithParticlesAndFrames) {
   EXPECT_EQ(m.frames, 7);
 }
 
+TEST(MemoryEstimate, EachBondAddsItsFrameRecord) {
+  const SceneFile scene = load_scene_text(free_flight_scene, "free_flight.yaml");
+  const double without = estimate_memory(scene).frame_bytes;
+  // Per intact bond (run_writer.cpp write_bonds): pair 2 x 8, normal, shear force and bending
+  // moment 3 x 24, normal force, twisting moment, two magnitudes and two stresses 6 x 8.
+  EXPECT_DOUBLE_EQ(estimate_memory(scene, 10).frame_bytes - without, 10 * 136.0);
+}
+
 }  // namespace
 }  // namespace touchdown::io::test

@@ -84,6 +84,8 @@ struct MemoryEstimate {
   std::int64_t history_rows = 0;
   double output_bytes = 0.0;  ///< the whole run file, approximately
 };
-MemoryEstimate estimate_memory(const SceneFile& scene);
+/// `bond_count`: the bonds the backend holds at set-up (those of create_at_start included), each
+/// written with its state in every frame while intact (an upper bound: broken bonds are not).
+MemoryEstimate estimate_memory(const SceneFile& scene, std::size_t bond_count = 0);
 
 }  // namespace touchdown::io
