@@ -5,7 +5,9 @@ if(NOT TARGET touchdown_mbd OR NOT TARGET touchdown_fem OR NOT TARGET touchdown_
   return()
 endif()
 add_library(touchdown_coupling
+  capsule_loads.cpp
   contact_loads.cpp
+  coupled_capsules.cpp
   coupled_simulation.cpp
   flexible_structure.cpp
   lander_structures.cpp

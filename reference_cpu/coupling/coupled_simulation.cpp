@@ -79,6 +79,7 @@ CoupledSimulation::CoupledSimulation(Scene soil_scene, const mbd::MultibodyDescr
   }
   general_loop_ = true;
   multi_rate_ = coupling.multi_rate_steps;
+  capsules_ = std::move(coupling.capsules);
   implicit_exchange_ = coupling.implicit_exchange;
   const double long_step = soil_scene.time.step * multi_rate_;
   structure_of_mesh_.assign(meshes_.size(), -1);
@@ -191,7 +192,27 @@ void CoupledSimulation::initialise(Scene soil_scene, const mbd::MultibodyDescrip
     given_velocities_[k] = t.vertex_velocities;
     soil_scene.meshes.push_back(std::move(t));
   }
+  // The struts' capsule chains at their bodies' (or structures') initial states.
+  validate_capsules(soil_scene);
+  first_capsule_ = soil_scene.capsules.size();
+  capsule_given_.resize(capsules_.size());
+  capsule_loads_.assign(capsules_.size(), BodyLoad{});
+  for (std::size_t k = 0; k < capsules_.size(); ++k) {
+    capsule_given_[k] = capsule_states_now(k);
+    CapsuleChain c;
+    c.name = capsules_[k].name;
+    c.material = capsules_[k].material;
+    c.nodes = capsule_given_[k].positions;
+    c.node_velocities = capsule_given_[k].velocities;
+    c.node_angular_velocities = capsule_given_[k].angular_velocities;
+    c.radii = capsules_[k].radii;
+    for (std::size_t i = 0; i + 1 < c.nodes.size(); ++i) {
+      c.segments.push_back({static_cast<std::int32_t>(i), static_cast<std::int32_t>(i + 1)});
+    }
+    soil_scene.capsules.push_back(std::move(c));
+  }
   soil_ = make_backend(kind, soil_scene, options);
+  read_capsule_contacts();
   particle_radius_ = soil_scene.particles.radius;
   particle_material_ = soil_scene.particles.material;
   pair_table_ = make_pair_property_table(soil_scene);
@@ -253,6 +274,7 @@ void CoupledSimulation::collect_loads() {
     loads_[static_cast<std::size_t>(body)].force += mesh_loads_[k].force;
     loads_[static_cast<std::size_t>(body)].torque += mesh_loads_[k].torque;
   }
+  add_capsule_body_loads(loads_, &capsule_loads_);
   contacts_ = contacts;
 }
 
@@ -374,11 +396,13 @@ void CoupledSimulation::rigid_mesh_loads(std::vector<BodyLoad>& loads) const {
     loads[static_cast<std::size_t>(body)].force += l.force;
     loads[static_cast<std::size_t>(body)].torque += l.torque;
   }
+  add_capsule_body_loads(loads, nullptr);
 }
 
 void CoupledSimulation::structure_node_forces(std::size_t s, std::vector<Vec3>& forces) const {
   const FlexibleStructure& st = structures_[s];
   forces.assign(st.node_count(), Vec3{});
+  add_capsule_node_loads(s, forces);  // the struts' beam loads (forces, then moments), if any
   const int mesh = st.description().mesh;
   if (mesh < 0) return;
   add_mesh_contact_node_forces(contacts_, static_cast<std::int32_t>(first_mesh_ + static_cast<std::size_t>(mesh)),
@@ -441,6 +465,7 @@ void CoupledSimulation::place_meshes_at(int substep) {
     soil_->set_mesh_motion(first_mesh_ + k, positions_, velocities_);
     given_velocities_[k] = velocities_;
   }
+  place_capsules_at(substep);
 }
 
 double CoupledSimulation::given_mesh_power(bool rigid_field) const {
@@ -464,7 +489,7 @@ double CoupledSimulation::given_mesh_power(bool rigid_field) const {
     }
     power -= dot(c.force, v);
   }
-  return power;
+  return power + given_capsule_power();
 }
 
 void CoupledSimulation::linearise_structure_contacts(std::size_t s) {
@@ -559,6 +584,7 @@ void CoupledSimulation::long_step() {
         v[i] = b.velocity + cross(b.angular_velocity, arm);
       }
     }
+    start_capsule_states();
     rigid_sum.assign(nb, BodyLoad{});
     for (std::size_t b = 0; b < nb; ++b) {
       rigid_sum[b].force = 0.5 * rigid_start[b].force;
@@ -596,6 +622,7 @@ void CoupledSimulation::long_step() {
     soil_->advance(1);
     lap(mark, phase_times_.soil_seconds);
     contacts_ = soil_->mesh_contacts();
+    read_capsule_contacts();
     const Vec3 wall_force = other_wall_force();
     external_impulse_ += (0.5 * dt_) * (wall_force_ + wall_force) + (dt_ * total_mass_) * gravity_;
     wall_force_ = wall_force;

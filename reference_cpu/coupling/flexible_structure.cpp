@@ -150,9 +150,11 @@ void FlexibleStructure::update_nodes(const BodyPose& pose) {
   const std::size_t n = body_model_.nodes.size();
   position_.resize(n);
   velocity_.resize(n);
+  angular_velocity_.resize(n);
   for (std::size_t i = 0; i < n; ++i) {
     Eigen::Vector3d local = body_model_.nodes[i];
     Eigen::Vector3d rate = Eigen::Vector3d::Zero();
+    Eigen::Vector3d spin = Eigen::Vector3d::Zero();
     const auto e = static_cast<Eigen::Index>(6 * i);
     if (attached_[i]) {
       elastic_.segment<6>(e).setZero();
@@ -162,10 +164,12 @@ void FlexibleStructure::update_nodes(const BodyPose& pose) {
       elastic_.segment<3>(e + 3) = part(u_, free_index_, i, 3);
       local += d;
       rate = part(v_, free_index_, i, 0);
+      spin = part(v_, free_index_, i, 3);
     }
     const Vec3 arm = from_eigen(pose.rotation * local);
     position_[i] = pose.position + arm;
     velocity_[i] = pose.velocity + cross(pose.angular_velocity, arm) + from_eigen(pose.rotation * rate);
+    angular_velocity_[i] = pose.angular_velocity + from_eigen(pose.rotation * spin);
   }
 }
 
@@ -173,8 +177,10 @@ Eigen::VectorXd FlexibleStructure::load(const BodyPose& pose, Vec3 acceleration,
                                         Vec3 angular_acceleration,
                                         const std::vector<Vec3>& f) const {
   // Body frame: R^T f_i + m (R^T (g - a_b)) - m (alpha x X + omega x (omega x X)) on the
-  // translations, -m_r alpha on the rotations.
+  // translations, -m_r alpha (+ R^T M_i, the nodal moments if given) on the rotations.
   const Eigen::Matrix3d rt = pose.rotation.transpose();
+  const std::size_t n = attached_.size();
+  const bool moments = f.size() == 2 * n;
   const Eigen::Vector3d relative_gravity = rt * to_eigen(gravity_ - acceleration);
   const Eigen::Vector3d omega = rt * to_eigen(pose.angular_velocity);
   const Eigen::Vector3d alpha = rt * to_eigen(angular_acceleration);
@@ -185,10 +191,12 @@ Eigen::VectorXd FlexibleStructure::load(const BodyPose& pose, Vec3 acceleration,
     const double m = mass_(static_cast<Eigen::Index>(6 * i));
     const Eigen::Vector3d t = rt * to_eigen(f[i]) + m * relative_gravity -
                               m * (alpha.cross(x) + omega.cross(omega.cross(x)));
+    const Eigen::Vector3d moment = moments ? Eigen::Vector3d(rt * to_eigen(f[n + i]))
+                                           : Eigen::Vector3d::Zero();
     for (int c = 0; c < 3; ++c) {
       q(free_index_[6 * i + static_cast<std::size_t>(c)]) = t(c);
       q(free_index_[6 * i + static_cast<std::size_t>(3 + c)]) =
-          -mass_(static_cast<Eigen::Index>(6 * i) + 3 + c) * alpha(c);
+          -mass_(static_cast<Eigen::Index>(6 * i) + 3 + c) * alpha(c) + moment(c);
     }
   }
   return q;

@@ -29,6 +29,7 @@
 
 #include "touchdown/backend.hpp"
 #include "touchdown/contact/pair_properties.hpp"
+#include "touchdown/coupling/body_capsule.hpp"
 #include "touchdown/coupling/body_mesh.hpp"
 #include "touchdown/coupling/contact_loads.hpp"
 #include "touchdown/coupling/flexible_structure.hpp"
@@ -112,6 +113,13 @@ struct CouplingOptions {
   /// (coupling_pinched_sphere_test). No effect without flexible structures; off reproduces the
   /// explicit exchange bit for bit.
   bool implicit_exchange = true;
+  /// Struts as the soil sees them (body_capsule.hpp, docs/theory/coupling.md section 2): capsule
+  /// chains carried rigidly by their bodies or following the beam nodes of a structure, appended
+  /// to the soil scene's capsules (indices soil_scene.capsules.size() + k). The soil's forces on
+  /// them load the bodies (force at the contact point plus the contact's couple) and, for a chain
+  /// on a structure, the beam nodes (Eqs. 21-23 with end moments). Their loads are explicit (not
+  /// in the implicit exchange's linearisation). None by default.
+  std::vector<BodyCapsuleChain> capsules;
 };
 
 class CoupledSimulation {
@@ -147,6 +155,15 @@ class CoupledSimulation {
   const std::vector<BodyLoad>& soil_loads() const { return loads_; }
   /// The soil's load carried by body mesh k alone (torque about its body's centre of mass).
   const BodyLoad& mesh_load(std::size_t k) const { return mesh_loads_[k]; }
+  /// Capsule chains (CouplingOptions::capsules): count, scene index of chain k, the soil's load
+  /// on chain k at the last step (torque about its body's centre of mass) and its contacts then.
+  std::size_t capsule_count() const { return capsules_.size(); }
+  std::size_t scene_capsule(std::size_t k) const { return first_capsule_ + k; }
+  const BodyCapsuleChain& capsule(std::size_t k) const { return capsules_[k]; }
+  const BodyLoad& capsule_load(std::size_t k) const { return capsule_loads_[k]; }
+  std::size_t capsule_contact_count(std::size_t k) const;
+  /// All capsule contacts of the last DEM step (empty without capsules).
+  const std::vector<CapsuleContactForce>& capsule_contacts() const { return capsule_contacts_; }
 
   int multi_rate_steps() const { return multi_rate_; }
   std::size_t structure_count() const { return structures_.size(); }
@@ -191,6 +208,17 @@ class CoupledSimulation {
   void place_meshes_at(int substep);
   void linearise_structure_contacts(std::size_t s);
   double given_mesh_power(bool rigid_field) const;
+  // Capsule chains (capsule parts of the loop, coupled_capsules.cpp).
+  void validate_capsules(const Scene& soil_scene) const;
+  CapsuleNodeStates capsule_states_now(std::size_t k) const;
+  CapsuleNodeStates capsule_states_end(std::size_t k) const;
+  void start_capsule_states();
+  void place_capsules_at(int substep);
+  void read_capsule_contacts();
+  /// Adds the capsules' loads to `loads` (per body); per chain into `per_chain` if given.
+  void add_capsule_body_loads(std::vector<BodyLoad>& loads, std::vector<BodyLoad>* per_chain) const;
+  void add_capsule_node_loads(std::size_t s, std::vector<Vec3>& loads) const;
+  double given_capsule_power() const;
 
   std::unique_ptr<Backend> soil_;
   mbd::MultibodySystem bodies_;
@@ -237,6 +265,12 @@ class CoupledSimulation {
     phase += std::chrono::duration<double>(now - mark).count();
     mark = now;
   }
+  // Capsule chains.
+  std::vector<BodyCapsuleChain> capsules_;
+  std::size_t first_capsule_ = 0;
+  std::vector<CapsuleContactForce> capsule_contacts_;  ///< of the last step
+  std::vector<BodyLoad> capsule_loads_;
+  std::vector<CapsuleNodeStates> capsule_start_, capsule_end_, capsule_given_;
   // Scratch.
   std::vector<Vec3> positions_, velocities_;
 };

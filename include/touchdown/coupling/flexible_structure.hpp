@@ -113,6 +113,10 @@ class FlexibleStructure {
   double free_mass() const { return free_mass_; }
   double attached_mass() const { return attached_mass_; }
 
+  /// Nodal loads `node_forces` here and in predict() and step(): world forces, N, one per node
+  /// (attached nodes' entries ignored), optionally followed by one world moment per node, N m
+  /// (2 x node_count() entries: the beams' end moments of a strut's soil contacts, capsule_loads.hpp).
+  ///
   /// Re-evaluates the accelerations at the current state from the equations of motion with the
   /// nodal forces `node_forces` (world, N, one per node; attached nodes' entries ignored), the
   /// body at `pose` with accelerations `acceleration` and `angular_acceleration` (world); returns
@@ -150,6 +154,8 @@ class FlexibleStructure {
   /// pose then (attached nodes: the body's rigid field).
   const std::vector<Vec3>& node_positions() const { return position_; }
   const std::vector<Vec3>& node_velocities() const { return velocity_; }
+  /// World angular velocity of every node: the body's plus the rotated elastic rotation rate.
+  const std::vector<Vec3>& node_angular_velocities() const { return angular_velocity_; }
   /// Elastic displacements in the body frame, 6 per node (full DOF vector; attached nodes 0).
   const Eigen::VectorXd& elastic_displacement() const { return elastic_; }
   /// Relative linear momentum S = sum m_i R d'_i of the free nodes with the body at `pose`, kg m/s
@@ -210,7 +216,7 @@ class FlexibleStructure {
   fem::SparseMatrix free_stiffness_, damping_;  // free-free
   Eigen::VectorXd free_mass_vector_;
   Eigen::VectorXd history() const;
-  std::vector<Vec3> position_, velocity_;
+  std::vector<Vec3> position_, velocity_, angular_velocity_;
   // Implicit exchange: K_c = W W^T with W's columns sqrt(k_c) (L (x) n) on the free translation
   // DOFs (at most 9 entries each); Z = K_eff^-1 W; capacitance I + W^T Z (Cholesky).
   struct LowRankColumn {
