@@ -74,4 +74,9 @@ if(TARGET touchdown_coupling AND TARGET touchdown_regolith)
                      SOURCES lander_flexible_landing_test.cpp
                      LIBS touchdown_coupling touchdown_regolith)
   target_include_directories(coupling_lander_flexible_landing_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # Not a test: the flexible landing at multi-rate k (closure, force error, speed-up; CSV).
+  add_executable(coupling_multi_rate_landing_study multi_rate_landing_study.cpp)
+  target_link_libraries(coupling_multi_rate_landing_study PRIVATE touchdown_coupling
+                        touchdown_regolith touchdown_warnings)
+  target_include_directories(coupling_multi_rate_landing_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endif()

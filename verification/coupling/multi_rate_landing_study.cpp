@@ -1,0 +1,161 @@
+/// Not a test: the flexible lander on the four soil patches (coupling_lander_flexible_landing_test's
+/// scene) with lander.multi_rate_steps = k, printing the ledger's closure, the peak forces and,
+/// with --csv, the per-long-step history (docs/verification/coupling.md, "Multi-rate at the
+/// flexible level").
+///
+///   coupling_multi_rate_landing_study [k ...] [--duration S] [--mass KG] [--speed M/S]
+///                                     [--explicit] [--history FILE] [--csv FILE]
+///
+/// --csv FILE writes one row per k (error and speed-up against the first k given, normally 1).
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "four_patches_support.hpp"
+#include "touchdown/coupling/lander_landing.hpp"
+#include "touchdown/errors.hpp"
+#include "touchdown/lander/lander_model.hpp"
+
+namespace touchdown::verification {
+namespace {
+
+struct Options {
+  std::vector<int> ks;
+  double duration = 0.06;
+  double mass = 250.0;
+  double speed = 1.0;
+  bool implicit_exchange = true;
+  std::string history, csv;
+};
+
+struct Run {
+  int k = 1;
+  double seconds = 0.0;
+  coupling::LandingSummary summary;
+  double end_closure = 0.0;
+  std::vector<double> time, total_force, cabin_vz;
+  bool blew_up = false;
+  std::string diagnosis;
+};
+
+Run land(const Options& o, int k) {
+  lander::LanderDescription d;
+  d.fidelity = lander::LanderFidelity::flexible;
+  d.total_mass = o.mass;
+  d.clearance = patch_top(four_patches()) + 0.005;
+  d.velocity = {0.0, 0.0, -o.speed};
+  d.buffer.stages = {{1.0e3, 0.05}, {2.0e3, 0.05}};
+  d.multi_rate_steps = k;
+  d.structure_implicit_exchange = o.implicit_exchange;
+  const lander::LanderModel model = lander::build_lander_model(d);
+  const Scene& soil = four_patches();
+  BackendOptions serial;
+  serial.threads = 1;
+  Run r;
+  r.k = k;
+  coupling::LanderLanding landing(soil, model, 1, BackendKind::cpu, serial);
+  const std::int64_t steps = static_cast<std::int64_t>(o.duration / soil.time.step) / 16 * 16;
+  std::FILE* history = o.history.empty() ? nullptr
+                                         : std::fopen((o.history + "_k" + std::to_string(k) + ".csv").c_str(), "w");
+  if (history != nullptr) {
+    std::fprintf(history, "time,leg0,leg1,leg2,leg3,total,cabin_vz,closure,fem_strain,fem_kinetic,frame_work\n");
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    for (std::int64_t n = 0; n < steps; n += k) {
+      const coupling::LandingSample& s = landing.advance(k);
+      r.time.push_back(s.time);
+      r.total_force.push_back(norm(s.total_force));
+      r.cabin_vz.push_back(s.cabin_velocity.z);
+      if (history != nullptr) {
+        std::fprintf(history, "%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%.9e,%.6e,%.6e,%.6e,%.6e\n", s.time,
+                     norm(s.leg_force[0]), norm(s.leg_force[1]), norm(s.leg_force[2]),
+                     norm(s.leg_force[3]), norm(s.total_force), s.cabin_velocity.z,
+                     s.energies.closure_error(), s.energies.structure_strain,
+                     s.energies.structure_kinetic, s.energies.structure_frame_work);
+      }
+    }
+  } catch (const SimulationBlowUpError& e) {
+    r.blew_up = true;
+    r.diagnosis = e.what();
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (history != nullptr) std::fclose(history);
+  r.summary = landing.summary();
+  r.end_closure = landing.last().energies.closure_error();
+  return r;
+}
+
+/// Largest difference of `a` (sampled every k_a steps) from the reference (every step of k_ref)
+/// at the reference's samples that fall on a's.
+double largest_difference(const Run& run, const Run& ref, const std::vector<double> Run::*series) {
+  double worst = 0.0;
+  const std::size_t stride = static_cast<std::size_t>(run.k / ref.k);
+  const std::vector<double>& a = run.*series;
+  const std::vector<double>& b = ref.*series;
+  for (std::size_t n = 0; n < a.size() && (n + 1) * stride - 1 < b.size(); ++n) {
+    worst = std::max(worst, std::fabs(a[n] - b[(n + 1) * stride - 1]));
+  }
+  return worst;
+}
+
+}  // namespace
+}  // namespace touchdown::verification
+
+int main(int argc, char** argv) {
+  using namespace touchdown::verification;
+  Options o;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--duration" && i + 1 < argc) {
+      o.duration = std::atof(argv[++i]);
+    } else if (a == "--mass" && i + 1 < argc) {
+      o.mass = std::atof(argv[++i]);
+    } else if (a == "--speed" && i + 1 < argc) {
+      o.speed = std::atof(argv[++i]);
+    } else if (a == "--explicit") {
+      o.implicit_exchange = false;
+    } else if (a == "--history" && i + 1 < argc) {
+      o.history = argv[++i];
+    } else if (a == "--csv" && i + 1 < argc) {
+      o.csv = argv[++i];
+    } else {
+      o.ks.push_back(std::atoi(a.c_str()));
+    }
+  }
+  if (o.ks.empty()) o.ks = {1, 2, 4, 8};
+  std::vector<Run> runs;
+  for (int k : o.ks) runs.push_back(land(o, k));
+  std::FILE* csv = o.csv.empty() ? nullptr : std::fopen(o.csv.c_str(), "w");
+  if (csv != nullptr) {
+    std::fprintf(csv, "k,seconds,speed_up,peak_total_force,peak_force_error,max_force_error,"
+                      "max_cabin_vz_error,max_closure,end_closure\n");
+  }
+  const Run& ref = runs.front();
+  std::printf("%3s %8s %7s %10s %30s %10s %10s %10s %10s\n", "k", "wall s", "speedup", "peak F N",
+              "legs kN", "dF/Fpk", "dvz m/s", "max|clos|", "end clos");
+  for (const Run& r : runs) {
+    const double force_error = largest_difference(r, ref, &Run::total_force) / ref.summary.peak_total_force;
+    const double vz_error = largest_difference(r, ref, &Run::cabin_vz);
+    const auto& p = r.summary.peak_leg_force;
+    std::printf("%3d %8.2f %7.2f %10.1f %7.2f/%6.2f/%6.2f/%6.2f %10.3e %10.3e %10.3e %10.3e%s\n", r.k,
+                r.seconds, ref.seconds / r.seconds, r.summary.peak_total_force, 1e-3 * p[0],
+                1e-3 * p[1], 1e-3 * p[2], 1e-3 * p[3], force_error, vz_error,
+                r.summary.max_closure_error, r.end_closure, r.blew_up ? "  BLEW UP" : "");
+    if (r.blew_up) std::printf("    %s\n", r.diagnosis.c_str());
+    if (csv != nullptr) {
+      std::fprintf(csv, "%d,%.4f,%.4f,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e\n", r.k, r.seconds,
+                   ref.seconds / r.seconds, r.summary.peak_total_force,
+                   std::fabs(r.summary.peak_total_force - ref.summary.peak_total_force) /
+                       ref.summary.peak_total_force,
+                   force_error, vz_error, r.summary.max_closure_error, r.end_closure);
+    }
+  }
+  if (csv != nullptr) std::fclose(csv);
+  return 0;
+}
