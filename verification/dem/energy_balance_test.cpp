@@ -181,6 +181,37 @@ TEST(EnergyBalance, MovingFloorWorkEntersTheBalance) {
   EXPECT_LT(runs.back().max_closure_error, 1e-5);
 }
 
+/// Two spheres that overlap at t = 0 and slide past each other at 0.5 m/s: the contact exists at
+/// the set-up evaluation, which sees a trial force above the Coulomb limit (the damping alone)
+/// and stores the capped force as an elongation of the tangential spring. That elastic energy
+/// (1.2e-8 J, 1.4e-4 of E0 here) is part of E0 and is released by the first steps, so the
+/// balance still closes at second order (docs/verification/bonds.md, finding 1).
+Scene sliding_pair_in_contact(double time_step) {
+  Scene scene;
+  scene.materials.push_back(make_material(1.0e7, 0.3, 2500.0, 0.5, 0.5));
+  const double radius = 0.005;
+  scene.particles.add({0.0, 0.0, 0.0}, radius, 0, {-0.25, 0.0, 0.0});
+  scene.particles.add({0.0, 0.0, 2.0 * radius - 1e-5}, radius, 0, {0.25, 0.0, 0.0});
+  scene.gravity = {0.0, 0.0, 0.0};
+  scene.time.step = time_step;
+  return scene;
+}
+
+TEST(EnergyBalance, AContactSlidingAtTheStartClosesTheBalance) {
+  // 0.01 mm overlap and 0.5 m/s relative sliding: the pair separates within a fraction of a
+  // millisecond; 5 ms covers the contact and the free flight after it.
+  std::vector<BalanceRun> runs;
+  const std::vector<double> steps{1e-6, 5e-7, 2.5e-7};
+  for (double dt : steps) runs.push_back(run_balance(sliding_pair_in_contact(dt), 5e-3, 10));
+  // A second-order closure (as the other cases) shows nothing is booked at first order or as a
+  // constant offset; the bound at the finest step is far above the measured 4e-11 and far below
+  // the 1.4e-4 of E0 the set-up spring would leave if it were not in E0.
+  EXPECT_NEAR(closure_order("sliding pair", steps, runs), 2.0, 0.2);
+  EXPECT_LT(runs.back().max_closure_error, 1e-5);
+  EXPECT_GT(runs.back().final.friction_work, 0.0);
+  EXPECT_GT(runs.back().initial.tangential_elastic, 0.0);  // the spring set at t = 0 (above)
+}
+
 TEST(EnergyBalance, PeriodicChuteBalanceClosesAcrossWraps) {
   // Gravity has a component along the periodic x axis, so wrapping a position changes -m g.x;
   // the reported potential is that of the unwrapped positions and stays continuous.
