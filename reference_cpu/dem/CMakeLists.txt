@@ -7,7 +7,8 @@ add_library(touchdown_cpu_dem
   memory_usage.cpp
   bond_set.cpp
   absorbing_boundary_set.cpp
-  mesh_wall_set.cpp)
+  mesh_wall_set.cpp
+  capsule_wall_set.cpp)
 target_include_directories(touchdown_cpu_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(touchdown_cpu_dem
   PUBLIC touchdown_interface

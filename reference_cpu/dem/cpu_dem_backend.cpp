@@ -53,6 +53,7 @@ CpuDemSimulation::CpuDemSimulation(const Scene& input, const BackendOptions& opt
   plane_forces_.assign(planes_.size(), Vec3{});
   rayleigh_time_step_ = rayleigh_time_step(scene);
   meshes_ = MeshWallSet(scene);
+  capsules_ = CapsuleWallSet(scene);
 
   const ParticleArrays& p = scene.particles;
   const std::size_t n = p.size();
@@ -86,6 +87,7 @@ CpuDemSimulation::CpuDemSimulation(const Scene& input, const BackendOptions& opt
   rebuilds_ = 0;
   compute_pair_contacts(0.0);
   evaluate_mesh_contacts(0.0, true);
+  evaluate_capsule_contacts(0.0, true);
   gather_and_kick(0.0, 0.0);
   if (first_non_finite_ >= 0) throw_blow_up("non-finite force at the start", first_non_finite_, -1);
   if (overlap_.ratio > max_overlap_fraction_) {
@@ -120,6 +122,7 @@ void CpuDemSimulation::step_once() {
   if (rebuild_due(max_displacement_squared)) rebuild();
   compute_pair_contacts(dt_);
   evaluate_mesh_contacts(dt_, false);
+  evaluate_capsule_contacts(dt_, false);
   gather_and_kick(dt_, 0.5 * dt_);
   check_blow_up();
 }
@@ -388,6 +391,7 @@ struct GatherArrays {
   const BondSet* bonds;
   const AbsorbingBoundarySet* absorbing;
   const MeshWallSet* meshes;
+  const CapsuleWallSet* capsules;
   bool with_rolling;
   bool with_bonds;
   bool with_absorbing;
@@ -500,6 +504,23 @@ void gather_rows(const GatherArrays a, std::size_t begin, std::size_t end, doubl
       totals.tangential_elastic += m->tangential_elastic;
       totals.tangential_damping_work += m->tangential_damping_work;
     }
+    // Capsule (beam) walls: the same, plus the rolling power of a rotating capsule (its angular
+    // velocity is the reference of the rolling resistance; the dissipated part is -M_r . (w - W)).
+    if (const CapsuleParticleContribution* c = a.capsules->contribution(i)) {
+      f += c->force;
+      t += c->torque;
+      damping_force += c->damping_force;
+      tangential_force += c->tangential_force;
+      tangential_torque += c->tangential_torque;
+      rolling_torque += c->rolling_torque;
+      totals.normal_damping_rate += c->damping_wall_power;
+      totals.tangential_rate += c->tangential_wall_power;
+      totals.rolling_rate += c->rolling_wall_power;
+      totals.wall_power += c->wall_power;
+      totals.normal_elastic += c->normal_elastic;
+      totals.tangential_elastic += c->tangential_elastic;
+      totals.tangential_damping_work += c->tangential_damping_work;
+    }
 
     a.force[i] = f;
     a.torque[i] = t;
@@ -555,6 +576,7 @@ void CpuDemSimulation::gather_and_kick(double history_dt, double half_step) {
   a.bonds = &bonds_;
   a.absorbing = &absorbing_;
   a.meshes = &meshes_;
+  a.capsules = &capsules_;
   a.with_rolling = rolling_enabled_;
   a.with_bonds = !bonds_.empty();          // the usual loose bed pays nothing for
   a.with_absorbing = !absorbing_.empty();  // bonds and boundaries it does not have
@@ -662,6 +684,41 @@ void CpuDemSimulation::evaluate_mesh_contacts(double history_dt, bool at_setup) 
                        "(safety.max_overlap_fraction = {})",
                        particle, alarm.worst_mesh,
                        meshes_.name(static_cast<std::size_t>(alarm.worst_mesh)),
+                       alarm.worst_overlap_ratio, max_overlap_fraction_);
+  } else {
+    return;
+  }
+  if (at_setup) throw InvalidSceneError(fmt::format("at the start: {}", what));
+  throw_blow_up(what, particle, -1);
+}
+
+void CpuDemSimulation::evaluate_capsule_contacts(double history_dt, bool at_setup) {
+  if (capsules_.empty()) return;
+  const CapsuleWallSet::Alarm alarm =
+      capsules_.evaluate(position_, velocity_, angular_velocity_, radius_, mass_, material_,
+                         pair_table_, material_count_, history_dt);
+  if (std::isfinite(alarm.max_frequency_squared)) {
+    max_frequency_squared_seen_ = std::max(max_frequency_squared_seen_, alarm.max_frequency_squared);
+  }
+  const auto chain_name = [this](std::int32_t chain) {
+    return fmt::format("capsules[{}] (\"{}\")", chain,
+                       capsules_.name(static_cast<std::size_t>(chain)));
+  };
+  std::string what;
+  std::int64_t particle = -1;
+  if (alarm.first_non_finite >= 0) {
+    particle = alarm.first_non_finite;
+    what = fmt::format("non-finite capsule contact force (with {}.segments[{}])",
+                       chain_name(alarm.non_finite_chain), alarm.non_finite_segment);
+  } else if (alarm.over_capacity_particle >= 0) {
+    particle = alarm.over_capacity_particle;
+    what = fmt::format("particle {} touches more than {} elements of {} at once", particle,
+                       kMaxCapsuleContactsPerSphere, chain_name(alarm.over_capacity_chain));
+  } else if (alarm.worst_overlap_ratio > max_overlap_fraction_) {
+    particle = alarm.worst_particle;
+    what = fmt::format("particle {} overlaps {}.segments[{}] by {:.4g} of the smaller of its "
+                       "radius and the tube's (safety.max_overlap_fraction = {})",
+                       particle, chain_name(alarm.worst_chain), alarm.worst_segment,
                        alarm.worst_overlap_ratio, max_overlap_fraction_);
   } else {
     return;

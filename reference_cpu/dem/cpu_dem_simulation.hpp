@@ -18,6 +18,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "capsule_wall_set.hpp"
 #include "mesh_wall_set.hpp"
 #include "absorbing_boundary_set.hpp"
 #include "bond_set.hpp"
@@ -117,6 +118,14 @@ class CpuDemSimulation final : public Backend {
     meshes_.set_motion(mesh, positions, velocities);
   }
   std::vector<MeshContactForce> mesh_contacts() const override { return meshes_.contacts(); }
+  void set_capsule_motion(std::size_t chain, const std::vector<Vec3>& positions,
+                          const std::vector<Vec3>& velocities,
+                          const std::vector<Vec3>& angular_velocities) override {
+    capsules_.set_motion(chain, positions, velocities, angular_velocities);
+  }
+  std::vector<CapsuleContactForce> capsule_contacts() const override {
+    return capsules_.contacts();
+  }
   std::vector<BondSnapshot> read_bonds() const override { return bonds_.snapshot(); }
 
   MemoryUsage memory_usage() const;
@@ -137,6 +146,8 @@ class CpuDemSimulation final : public Backend {
   /// Contacts with the triangle-mesh walls (before the gather, which adds them); throws on a
   /// blow-up (`at_setup`: an initial overlap is a scene error instead).
   void evaluate_mesh_contacts(double history_dt, bool at_setup);
+  /// The same for the capsule (beam) walls.
+  void evaluate_capsule_contacts(double history_dt, bool at_setup);
   void check_blow_up() const;
   [[noreturn]] void throw_blow_up(const std::string& what, std::int64_t particle,
                                   std::int64_t partner) const;
@@ -197,6 +208,7 @@ class CpuDemSimulation final : public Backend {
   std::vector<Vec3> plane_force_blocks_;  ///< block-major partial plane forces
   std::vector<Vec3> plane_forces_;
   MeshWallSet meshes_;  ///< triangle-mesh walls (mesh_wall_set.hpp)
+  CapsuleWallSet capsules_;  ///< capsule (beam) walls (capsule_wall_set.hpp)
   BondSet bonds_;                    ///< parallel bonds (bond_set.hpp, docs/theory/bonds.md)
   AbsorbingBoundarySet absorbing_;   ///< Lysmer boundary particles (absorbing_boundary_set.hpp)
 

@@ -32,6 +32,8 @@ MemoryUsage CpuDemSimulation::memory_usage() const {
   add("cell list", finder_.memory_bytes());
   add("bonds: list, properties, state, contributions, rows", bonds_.memory_bytes());
   add("absorbing boundary particles", absorbing_.memory_bytes());
+  add("capsule walls: chains, histories, contributions, contact records",
+      capsules_.memory_bytes());
   add("block partial sums",
       bytes_of(pair_blocks_) + bytes_of(gather_blocks_) + bytes_of(plane_force_blocks_));
   return m;

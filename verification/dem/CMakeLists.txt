@@ -33,6 +33,14 @@ touchdown_add_test(NAME dem_contact_law_test SOURCES contact_law_test.cpp
                    LIBS touchdown_dem_test_support)
 touchdown_add_test(NAME dem_contact_float_test SOURCES contact_float_test.cpp
                    LIBS touchdown_dem_test_support)
+# Capsule (beam) walls: the shared per-particle routine and the backend (docs/verification/coupling.md);
+# they share the soil-structure helpers of verification/coupling.
+touchdown_add_test(NAME dem_sphere_capsule_chain_test SOURCES sphere_capsule_chain_test.cpp
+                   LIBS touchdown_interface)
+touchdown_add_test(NAME dem_capsule_wall_test SOURCES capsule_wall_test.cpp
+                   LIBS touchdown_dem_test_support)
+target_include_directories(dem_sphere_capsule_chain_test PRIVATE ${PROJECT_SOURCE_DIR}/verification/coupling)
+target_include_directories(dem_capsule_wall_test PRIVATE ${PROJECT_SOURCE_DIR}/verification/coupling)
 touchdown_add_test(NAME dem_backend_api_test SOURCES backend_api_test.cpp
                    LIBS touchdown_dem_test_support)
 # The factory (core/) is another part; test through it when it is there.
