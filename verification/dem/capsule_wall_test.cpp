@@ -197,10 +197,11 @@ TEST(CapsuleWall, SlideAcrossTheJointOfTwoElementsIsOneContactAndThatOfOneElemen
     const double x = sb.particles.position[0].x;
     const double change = norm(contacts[0].force - previous_force);
     if (n > 0) {
-      largest_change = std::max(largest_change, change);
       if (previous_x < 0.0 && x >= 0.0) {
         change_at_joint = change;
         crossed = true;
+      } else {
+        largest_change = std::max(largest_change, change);  // every other step
       }
     }
     previous_force = contacts[0].force;
@@ -208,16 +209,19 @@ TEST(CapsuleWall, SlideAcrossTheJointOfTwoElementsIsOneContactAndThatOfOneElemen
   }
   const EnergyReport ea = a->energies(), eb = b->energies();
   std::printf("slide across the joint: largest relative difference to one element %.2e; force "
-              "change at the joint %.3e N, largest per step %.3e N; friction work %.9e vs %.9e J\n",
-              worst, change_at_joint, largest_change, eb.friction_work, ea.friction_work);
+              "change at the joint %.3e N, largest in any other step %.3e N (force %.3e N); "
+              "friction work %.9e vs %.9e J\n",
+              worst, change_at_joint, largest_change, norm(previous_force), eb.friction_work,
+              ea.friction_work);
   ASSERT_TRUE(crossed);
   EXPECT_GT(ea.friction_work, 0.0);  // it did slide
   // The same geometry and the history carried across the node: the one-element trajectory to
   // round-off accumulated over 10^4 steps (the axis parameter differs in the last bit).
   EXPECT_LT(worst, 1e-9);
   EXPECT_NEAR(eb.friction_work, ea.friction_work, 1e-9 * ea.friction_work);
-  // No jump at the joint: the force changes there no more than in any other step.
-  EXPECT_LE(change_at_joint, largest_change);
+  // No jump at the joint: the force changes there no more than in the other steps (here it
+  // slides all the way at constant overlap: the changes are round-off, 1e-13 of the force).
+  EXPECT_LE(change_at_joint, std::max(largest_change, 1e-12 * norm(previous_force)));
 }
 
 TEST(CapsuleWall, ReadBackForcesAndCouplesBalanceTheParticleLinearAndAngularMomentum) {
