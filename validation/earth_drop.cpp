@@ -4,8 +4,10 @@
 // Chain: one bed under the whole lander (regolith::generate_bed, gravity deposition in a box),
 // every touching or nearly touching pair made a parallel bond with the paper's Table 1 strengths,
 // the box's floor and four sides made Lysmer absorbing planes, then the lander
-// (rigid_with_buffers: the paper's Fig. 4 multibody system with the two-stage honeycomb)
-// dropped on it through coupling::LanderLanding. Prints and writes: per-leg soil force, footpad
+// (rigid_with_buffers: the paper's Fig. 4 multibody system with the two-stage honeycomb; or
+// --fidelity flexible: the same bodies with the FEM dishes, cabin skin and strut beams riding on
+// them, the dishes' contact meshes following their shells, as the paper's own simulation; or
+// rigid) dropped on it through coupling::LanderLanding. Prints and writes: per-leg soil force, footpad
 // penetration (the lowest point of each dish below where it first touched the soil), centre-of-mass
 // descent, buffer strokes and forces, the energy ledger and its closure.
 //
@@ -50,6 +52,12 @@ struct Options {
   double speed = 6.2;
   double gravity = 9.81;
   std::string fidelity = "rigid_with_buffers";
+  /// Flexible level only (lander::LanderDescription): Rayleigh damping of the FEM structures,
+  /// C = mass_damping M + stiffness_damping K (the paper's Eq. 7 has a C but gives no values:
+  /// default none), and the soil-shell exchange (implicit by default, as LanderLanding's).
+  double structure_mass_damping = 0.0;       ///< 1/s
+  double structure_stiffness_damping = 0.0;  ///< s
+  bool structure_explicit_exchange = false;
   // The soil (paper Table 1; nu is our choice, the paper gives none).
   double radius = 0.045;
   double radius_spread = 0.1;  ///< radii uniform in [(1 - s) R, (1 + s) R]
@@ -123,7 +131,8 @@ Material steel_material() {
 lander::LanderFidelity parse_fidelity(const std::string& name) {
   if (name == "rigid") return lander::LanderFidelity::rigid;
   if (name == "rigid_with_buffers") return lander::LanderFidelity::rigid_with_buffers;
-  throw InvalidSceneError("--fidelity " + name + ": rigid or rigid_with_buffers");
+  if (name == "flexible") return lander::LanderFidelity::flexible;
+  throw InvalidSceneError("--fidelity " + name + ": rigid, rigid_with_buffers or flexible");
 }
 
 /// The settled bed (particles, box planes, materials soil and wall) and where it came from.
@@ -240,10 +249,16 @@ double largest_overlap_ratio(const ParticleArrays& p) {
   return worst;
 }
 
+/// Lowest point of leg `leg`'s footpad: at the flexible level the deformed dish (structure k is
+/// leg k's dish, LanderLanding), else the rigid dish's mesh on its body.
 double lowest_pad_point(const coupling::LanderLanding& landing, int leg) {
+  double low = std::numeric_limits<double>::infinity();
+  if (landing.structure_count() > 0) {
+    for (const Vec3& x : landing.structure_node_positions(static_cast<std::size_t>(leg))) low = std::min(low, x.z);
+    return low;
+  }
   const lander::LanderModel& model = landing.lander();
   const auto& mesh = model.meshes[static_cast<std::size_t>(model.legs[static_cast<std::size_t>(leg)].footpad_mesh)];
-  double low = std::numeric_limits<double>::infinity();
   for (const Vec3& v : mesh.body_vertices) {
     low = std::min(low, landing.simulation().bodies().world_point(mesh.body, v).z);
   }
@@ -268,6 +283,20 @@ int run(const Options& o) {
   lander::LanderDescription d;
   d.total_mass = o.mass;
   d.fidelity = parse_fidelity(o.fidelity);
+  const bool flexible = d.fidelity == lander::LanderFidelity::flexible;
+  if (!(o.structure_mass_damping >= 0.0 && std::isfinite(o.structure_mass_damping)) ||
+      !(o.structure_stiffness_damping >= 0.0 && std::isfinite(o.structure_stiffness_damping))) {
+    throw InvalidSceneError(fmt::format("--structure-mass-damping {} / --structure-stiffness-damping {}: must be >= 0",
+                                        o.structure_mass_damping, o.structure_stiffness_damping));
+  }
+  if (!flexible && (o.structure_mass_damping > 0.0 || o.structure_stiffness_damping > 0.0 ||
+                    o.structure_explicit_exchange)) {
+    throw InvalidSceneError("--structure-mass-damping, --structure-stiffness-damping and --explicit-exchange "
+                            "act on the FEM structures: they need --fidelity flexible");
+  }
+  d.structure_damping.mass_damping = o.structure_mass_damping;
+  d.structure_damping.stiffness_damping = o.structure_stiffness_damping;
+  d.structure_implicit_exchange = !o.structure_explicit_exchange;
   if (!(o.stage1_stroke > 0.0 && o.stage1_stroke <= 0.200)) {
     throw InvalidSceneError(fmt::format("--stage1-stroke {} must be in (0, 0.2] m", o.stage1_stroke));
   }
@@ -367,9 +396,14 @@ int run(const Options& o) {
   const coupling::CoupledEnergy ce0 = landing.simulation().energy();
   const double lander_e0 = ce0.bodies.mechanical();  // potential relative to z = 0
   const double lander_ke0 = ce0.bodies.kinetic();
-  std::printf("lander %s, %.0f kg (legs %.1f %%), %.2f m/s at the surface, g = %.2f; bonds %lld; "
-              "absorbing planes %s; dt = %.4e s (%.3f of the Rayleigh step), %.3f s\n",
-              o.fidelity.c_str(), o.mass, 100.0 * model.mass.leg_fraction(), o.speed, o.gravity,
+  std::printf("lander %s (%zu FEM structures%s), %.0f kg (legs %.1f %%), %.2f m/s at the surface, "
+              "g = %.2f; bonds %lld; absorbing planes %s; dt = %.4e s (%.3f of the Rayleigh step), %.3f s\n",
+              o.fidelity.c_str(), landing.structure_count(),
+              flexible ? fmt::format(", {} exchange, Rayleigh damping {:g} 1/s M + {:g} s K",
+                                     o.structure_explicit_exchange ? "explicit" : "implicit",
+                                     o.structure_mass_damping, o.structure_stiffness_damping).c_str()
+                       : "",
+              o.mass, 100.0 * model.mass.leg_fraction(), o.speed, o.gravity,
               static_cast<long long>(landing.simulation().soil().read_bonds().size()),
               o.absorbing ? "floor + 4 sides" : "none (rigid box)", soil.time.step, o.step_fraction,
               o.duration);
@@ -387,6 +421,9 @@ int run(const Options& o) {
   double max_descent = 0.0, time_of_max_descent = 0.0, time_of_peak = 0.0, peak_leg = 0.0;
   double rest_time = -1.0;
   double max_overlap_seen = 0.0;  // sampled at the 20 report times
+  // The paper's ledger (LanderLanding: E0 + W_frame = E1 + E2 + E3 + E4): its closure against the
+  // soil side, and the FEM structures' largest strain energy (0 below the flexible level).
+  double max_ledger_closure = 0.0, peak_structure_strain = 0.0, time_of_peak_structure_strain = 0.0;
   const auto steps = static_cast<std::int64_t>(std::ceil(o.duration / soil.time.step));
   const std::int64_t report = std::max<std::int64_t>(1, steps / 20);
   const int buffer_count = o.fidelity == "rigid" ? 0 : 4;
@@ -409,6 +446,11 @@ int run(const Options& o) {
       if (buffer_count > 0) {
         peak_buffer_force[k] = std::max(peak_buffer_force[k], bodies.buffer_output(model.legs[k].buffer).force);
       }
+    }
+    max_ledger_closure = std::max(max_ledger_closure, std::fabs(s.energies.closure_error()));
+    if (s.energies.structure_strain > peak_structure_strain) {
+      peak_structure_strain = s.energies.structure_strain;
+      time_of_peak_structure_strain = s.time;
     }
     if (s.impact_depth > max_descent) {
       max_descent = s.impact_depth;
@@ -469,6 +511,10 @@ int run(const Options& o) {
                       side, o.depth, o.margin, levelled_stats.porosity, levelled_stats.bulk_density,
                       levelled_stats.coordination_number);
   text += fmt::format("stage1_stroke_m: {:.3f}\n", o.stage1_stroke);
+  text += fmt::format("structures: {}\nstructure_mass_damping_per_s: {:g}\nstructure_stiffness_damping_s: {:g}\n"
+                      "structure_exchange: {}\nthreads: {}\n",
+                      landing.structure_count(), o.structure_mass_damping, o.structure_stiffness_damping,
+                      flexible ? (o.structure_explicit_exchange ? "explicit" : "implicit") : "none", o.threads);
   text += fmt::format("bonds: {}\nabsorbing: {}\nfidelity: {}\ntime_step_s: {:.5e}\nstep_fraction: {:.4f}\n",
                       landing.simulation().soil().read_bonds().size(), o.absorbing, o.fidelity,
                       soil.time.step, o.step_fraction);
@@ -498,12 +544,24 @@ int run(const Options& o) {
                       es.friction_work - e_start.friction_work, es.bond_breakage_work - e_start.bond_breakage_work,
                       es.boundary_damping_work - e_start.boundary_damping_work, es.broken_bonds);
   text += fmt::format("max_particle_overlap_ratio_sampled: {:.3f}\n", max_overlap_seen);
+  const coupling::LandingEnergies& le = last.energies;
+  text += fmt::format("ledger_E0_J: {:.1f}\nledger_E1_J: {:.1f}\nledger_E2_J: {:.1f}\nledger_E3_J: {:.1f}\n"
+                      "ledger_E4_J: {:.1f}\nledger_E4_measured_J: {:.1f}\nstructure_strain_J: {:.2f}\n"
+                      "structure_kinetic_J: {:.2f}\nstructure_damping_J: {:.2f}\nstructure_frame_work_J: {:.2f}\n"
+                      "peak_structure_strain_J: {:.2f}\ntime_of_peak_structure_strain_s: {:.5f}\n"
+                      "final_ledger_closure: {:.3e}\nmax_ledger_closure: {:.3e}\n",
+                      le.initial, le.strain, le.lander_mechanical, le.buffer_absorbed, le.soil_share,
+                      le.soil_measured, le.structure_strain, le.structure_kinetic, le.structure_damping,
+                      le.structure_frame_work, peak_structure_strain, time_of_peak_structure_strain,
+                      le.closure_error(), max_ledger_closure);
   text += fmt::format("final_closure: {:.3e}\nmax_closure: {:.3e}\nsteps: {}\nwall_s: {:.1f}\nbed_wall_s: {:.1f}\n",
                       last.closure_error, sum.max_closure_error, steps, seconds, bed_seconds);
   std::printf("%s", text.c_str());
-  std::printf("summary: peak single-leg soil force %.1f kN (experiment 80 kN), pad penetration %.1f mm "
-              "(max of the mean %.1f mm; experiment 90 mm), COM descent %.1f mm; %.1f s wall\n",
-              1e-3 * peak_leg, 1e3 * max_pen_all, 1e3 * mean_max_pen, 1e3 * max_descent, seconds);
+  std::printf("summary: %s lander: peak single-leg soil force %.1f kN (experiment 80 kN), pad penetration %.1f mm "
+              "(max of the mean %.1f mm; experiment 90 mm), COM descent %.1f mm; closure %.1e (ledger %.1e); "
+              "%.1f s wall\n",
+              o.fidelity.c_str(), 1e-3 * peak_leg, 1e3 * max_pen_all, 1e3 * mean_max_pen, 1e3 * max_descent, sum.max_closure_error,
+              max_ledger_closure, seconds);
   if (!o.summary.empty()) {
     std::ofstream out(o.summary);
     out << text;
@@ -519,7 +577,13 @@ int main(int argc, char** argv) {
   app.add_option("--mass", o.mass, "lander mass, kg");
   app.add_option("--speed", o.speed, "vertical speed at the soil surface, m/s");
   app.add_option("--gravity", o.gravity, "m/s^2");
-  app.add_option("--fidelity", o.fidelity, "rigid or rigid_with_buffers");
+  app.add_option("--fidelity", o.fidelity, "rigid, rigid_with_buffers or flexible (FEM structures on the bodies)");
+  app.add_option("--structure-mass-damping", o.structure_mass_damping,
+                 "flexible: Rayleigh mass damping of the FEM structures, 1/s (default 0: the paper gives none)");
+  app.add_option("--structure-stiffness-damping", o.structure_stiffness_damping,
+                 "flexible: Rayleigh stiffness damping of the FEM structures, s (default 0)");
+  app.add_flag("--explicit-exchange", o.structure_explicit_exchange,
+               "flexible: explicit soil-shell exchange instead of the implicit default");
   app.add_option("--radius", o.radius, "mean sphere radius, m");
   app.add_option("--radius-spread", o.radius_spread, "radii uniform in (1 -+ spread) R");
   app.add_option("--sphere-density", o.sphere_density, "sphere material density, kg/m^3");
@@ -545,7 +609,7 @@ int main(int argc, char** argv) {
                  "bond Poisson ratio nu_b: k_n / k_s = 2 (1 + nu_b) (unset: the soil's nu)");
   app.add_option("--bond-radius-multiplier", o.bond_radius_multiplier, "bond disk radius / mean radius (paper: 1)");
   app.add_flag("--bond-contact-in-parallel", o.bond_contact_in_parallel,
-               "keep the damped Hertz-Mindlin contact of bonded pairs beside the bond (CPU reference only)");
+               "keep the damped Hertz-Mindlin contact of bonded pairs beside the bond (both backends)");
   app.add_option("--backend", o.backend, "soil backend: cpu (reference) or cuda");
   app.add_option("--precision", o.precision, "double, or mixed (cuda only)");
   app.add_option("--threads", o.threads, "CPU threads");
