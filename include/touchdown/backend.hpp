@@ -159,7 +159,9 @@ class Backend {
   /// Moves capsule chain `chain` (index into Scene::capsules): its nodes are at `positions` with
   /// velocities `velocities` and angular velocities `angular_velocities` (m, m/s, rad/s, one per
   /// node) at every force evaluation from the next step on, until changed (as set_mesh_motion).
-  /// Backends without capsule walls throw BackendUnavailableError.
+  /// Throws InvalidSceneError for a chain that does not exist, arrays of another size than the
+  /// chain's nodes, non-finite values or an element whose two nodes coincide. Backends without
+  /// capsule walls throw BackendUnavailableError.
   virtual void set_capsule_motion(std::size_t chain, const std::vector<Vec3>& positions,
                                   const std::vector<Vec3>& velocities,
                                   const std::vector<Vec3>& angular_velocities) {
@@ -170,7 +172,9 @@ class Backend {
     throw BackendUnavailableError(name() + ": capsule (beam) walls are not supported by this backend");
   }
   /// The particle-capsule contacts of the last force evaluation, in particle order, then chain,
-  /// then contact order. Backends without capsule walls throw BackendUnavailableError.
+  /// then contact order (one per touched point: two elements meeting at a node touched there give
+  /// one record; include/touchdown/contact/sphere_capsule_chain.hpp). Backends without capsule
+  /// walls throw BackendUnavailableError.
   virtual std::vector<CapsuleContactForce> capsule_contacts() const {
     throw BackendUnavailableError(name() + ": capsule (beam) walls are not supported by this backend");
   }
