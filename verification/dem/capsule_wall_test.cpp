@@ -21,6 +21,7 @@
 #include "touchdown/contact/sphere_capsule.hpp"
 #include "touchdown/cpu_dem_backend.hpp"
 #include "touchdown/errors.hpp"
+#include "touchdown/reference_cpu/cpu_dem_memory.hpp"
 
 namespace touchdown::verification {
 namespace {
@@ -419,6 +420,13 @@ TEST(CapsuleWall, BedOnAStrutBalancesTheReadBackForcesAndDoesNotDependOnTheThrea
   const EnergyReport ea = a->energies(), eb = b->energies();
   EXPECT_EQ(ea.work_by_moving_walls, eb.work_by_moving_walls);
   EXPECT_EQ(ea.normal_damping_work, eb.normal_damping_work);
+  // The memory report lists the capsule walls: at least their histories and records now.
+  std::size_t capsule_bytes = 0;
+  for (const MemoryUsage::Entry& e : cpu_dem_memory_usage(*b).arrays) {
+    if (e.name.rfind("capsule walls", 0) == 0) capsule_bytes = e.bytes;
+  }
+  EXPECT_GE(capsule_bytes, cb.size() * sizeof(CapsuleContactForce) +
+                               scene.particles.size() * sizeof(std::int32_t));
 }
 
 std::string scene_error(const Scene& s) {
