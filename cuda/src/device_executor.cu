@@ -86,6 +86,7 @@ class DeviceExecutor final : public Executor<Real> {
     drop_graphs();
     if (scratch_ != nullptr) cudaFree(scratch_);
     if (mesh_near_ != nullptr) cudaFree(mesh_near_);
+    if (capsule_near_ != nullptr) cudaFree(capsule_near_);
     cudaFree(reduced_);
     cudaFreeHost(pending_);
     for (auto& [p, size] : sizes_) cudaFree(p);
@@ -147,7 +148,11 @@ class DeviceExecutor final : public Executor<Real> {
     }
     if (a_.constants.meshes.count != 0) {
       bind_mesh_list();
-      reserve_mesh_kernel_stack();
+      reserve_kernel_stack(mesh_kernel_function<Real>());
+    }
+    if (a_.constants.capsules.count != 0) {
+      bind_capsule_list();
+      reserve_kernel_stack(capsule_kernel_function<Real>());
     }
     if (reduced_size(a_.constants.plane_count) > 4096) {
       throw Error("CUDA backend: more than 1300 planes are not supported");
@@ -160,6 +165,7 @@ class DeviceExecutor final : public Executor<Real> {
 
   void initial_evaluation() override {
     if (a_.constants.meshes.count != 0) launch_meshes<Real>(a_, 0.0, stream_);
+    if (a_.constants.capsules.count != 0) launch_capsules<Real>(a_, 0.0, stream_);
     if (a_.constants.bonds.count != 0u) launch_bonds<Real>(a_, 0.0, stream_);
     launch_step<Real>(StepMode::initial, a_, stream_);
   }
@@ -198,15 +204,18 @@ class DeviceExecutor final : public Executor<Real> {
     }
     const bool with_bonds = a_.constants.bonds.count != 0u;
     const bool with_meshes = a_.constants.meshes.count != 0;
+    const bool with_capsules = a_.constants.capsules.count != 0;
     const double dt = a_.constants.time_step;
     for (std::int64_t s = 0; s < fused_steps; ++s) {
       if (with_meshes) launch_meshes<Real>(a_, dt, stream_);
+      if (with_capsules) launch_capsules<Real>(a_, dt, stream_);
       if (with_bonds) launch_bonds<Real>(a_, dt, stream_);
       launch_step<Real>(StepMode::fused, a_, stream_);
       after_update();
     }
     if (with_final) {
       if (with_meshes) launch_meshes<Real>(a_, dt, stream_);
+      if (with_capsules) launch_capsules<Real>(a_, dt, stream_);
       if (with_bonds) launch_bonds<Real>(a_, dt, stream_);
       launch_step<Real>(StepMode::final_kick, a_, stream_);
     }
@@ -273,13 +282,26 @@ class DeviceExecutor final : public Executor<Real> {
     a_.constants.meshes.near = mesh_near_;
   }
 
+  /// The list of particles inside a grown chain box, as bind_mesh_list (capsule_body.hpp).
+  void bind_capsule_list() {
+    const std::size_t entries = static_cast<std::size_t>(a_.constants.particle_count) + 1;
+    if (entries > capsule_near_entries_) {
+      if (capsule_near_ != nullptr) TD_CUDA(cudaFree(capsule_near_));
+      TD_CUDA(cudaMalloc(&capsule_near_, entries * sizeof(std::uint32_t)));
+      capsule_near_entries_ = entries;
+    }
+    TD_CUDA(cudaMemsetAsync(capsule_near_, 0, sizeof(std::uint32_t), stream_));
+    a_.constants.capsules.near = capsule_near_;
+  }
+
   /// The mesh contact kernel keeps its per-warp scratch in shared memory; should its stack ever
   /// exceed the device's stack limit, the driver would reserve that local memory for each launch
   /// and release it after (measured with the former one-thread kernel's 25 KB: 400 us a step on
   /// an H100); raising the limit once keeps the reservation.
-  void reserve_mesh_kernel_stack() {
+  /// (The same for the capsule contact kernel.)
+  void reserve_kernel_stack(const void* function) {
     cudaFuncAttributes attributes{};
-    TD_CUDA(cudaFuncGetAttributes(&attributes, mesh_kernel_function<Real>()));
+    TD_CUDA(cudaFuncGetAttributes(&attributes, function));
     std::size_t limit = 0;
     TD_CUDA(cudaDeviceGetLimit(&limit, cudaLimitStackSize));
     if (attributes.localSizeBytes > limit &&
@@ -289,13 +311,19 @@ class DeviceExecutor final : public Executor<Real> {
     }
   }
 
-  /// Appends the mesh kernel and the per-bond kernel after `after` when the scene has meshes or
-  /// bonds; returns the node the force evaluation must follow.
+  /// Appends the mesh kernels, the capsule kernels and the per-bond kernel after `after` when the
+  /// scene has meshes, capsule chains or bonds; returns the node the force evaluation must follow.
   cudaGraphNode_t add_bond_node(cudaGraph_t g, cudaGraphNode_t after) {
     if (a_.constants.meshes.count != 0) {  // the mesh contacts first, as in the reference
       cudaGraphNode_t node = nullptr;
       TD_CUDA(cudaGraphAddChildGraphNode(&node, g, after != nullptr ? &after : nullptr,
                                          after != nullptr ? 1 : 0, mesh_graph()));
+      after = node;
+    }
+    if (a_.constants.capsules.count != 0) {  // then the capsule contacts
+      cudaGraphNode_t node = nullptr;
+      TD_CUDA(cudaGraphAddChildGraphNode(&node, g, after != nullptr ? &after : nullptr,
+                                         after != nullptr ? 1 : 0, capsule_graph()));
       after = node;
     }
     if (a_.constants.bonds.count == 0u) return after;
@@ -347,6 +375,16 @@ class DeviceExecutor final : public Executor<Real> {
     return mesh_graph_;
   }
 
+  /// The capsule passes (scan kernel, contact kernel) of a step, captured once per binding.
+  cudaGraph_t capsule_graph() {
+    if (capsule_graph_ == nullptr) {
+      TD_CUDA(cudaStreamBeginCapture(stream_, cudaStreamCaptureModeThreadLocal));
+      launch_capsules<Real>(a_, a_.constants.time_step, stream_);
+      TD_CUDA(cudaStreamEndCapture(stream_, &capsule_graph_));
+    }
+    return capsule_graph_;
+  }
+
   void drop_graphs() {
     for (Recorded* r : {&head_, &body_, &single_, &tail_}) {
       if (r->exec != nullptr) cudaGraphExecDestroy(r->exec);
@@ -357,6 +395,8 @@ class DeviceExecutor final : public Executor<Real> {
     rebuild_graph_ = nullptr;
     if (mesh_graph_ != nullptr) cudaGraphDestroy(mesh_graph_);
     mesh_graph_ = nullptr;
+    if (capsule_graph_ != nullptr) cudaGraphDestroy(capsule_graph_);
+    capsule_graph_ = nullptr;
   }
 
   int device_ = 0;
@@ -379,6 +419,9 @@ class DeviceExecutor final : public Executor<Real> {
   cudaGraph_t mesh_graph_ = nullptr;
   std::uint32_t* mesh_near_ = nullptr;
   std::size_t mesh_near_entries_ = 0;
+  cudaGraph_t capsule_graph_ = nullptr;
+  std::uint32_t* capsule_near_ = nullptr;
+  std::size_t capsule_near_entries_ = 0;
 };
 
 }  // namespace

@@ -28,6 +28,13 @@ const void* mesh_kernel_function();
 template <typename Real>
 void launch_meshes(const KernelArguments<Real>& a, double dt, cudaStream_t stream);
 
+/// The capsule chain kernels (capsule_body.hpp): the contact kernel's function (for its stack
+/// size) and a plain launch of the scan and contact kernels.
+template <typename Real>
+const void* capsule_kernel_function();
+template <typename Real>
+void launch_capsules(const KernelArguments<Real>& a, double dt, cudaStream_t stream);
+
 /// Bytes of CUB scratch the rebuild needs for n particles.
 template <typename Real>
 std::size_t rebuild_scratch_bytes(std::uint32_t n, int sort_bits);

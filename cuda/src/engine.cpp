@@ -14,6 +14,7 @@
 #include "scene_checks.hpp"
 #include "step_body.hpp"
 #include "touchdown/contact/contact_geometry.hpp"
+#include "touchdown/contact/sphere_capsule_chain.hpp"
 #include "touchdown/contact/sphere_triangle.hpp"
 #include "touchdown/errors.hpp"
 #include "touchdown/stable_time_step.hpp"
@@ -62,6 +63,10 @@ class Engine final : public EngineBase {
   void set_mesh_motion(std::size_t mesh, const std::vector<Vec3>& positions,
                        const std::vector<Vec3>& velocities) override;
   std::vector<MeshContactForce> mesh_contacts() const override;
+  void set_capsule_motion(std::size_t chain, const std::vector<Vec3>& positions,
+                          const std::vector<Vec3>& velocities,
+                          const std::vector<Vec3>& angular_velocities) override;
+  std::vector<CapsuleContactForce> capsule_contacts() const override;
   std::size_t device_bytes() const override { return executor_->bytes_allocated(); }
   int neighbour_capacity() const override { return static_cast<int>(constants_.capacity); }
 
@@ -106,6 +111,19 @@ class Engine final : public EngineBase {
   void grow_mesh_pools(DeviceControl& control);
   /// The mesh alarm's message (the reference's wording).
   std::string mesh_alarm_message(const DeviceControl& control, std::int64_t& particle) const;
+  void setup_capsules();
+  /// Uploads chain k's node state and boxes (the reference's, from the same positions).
+  void upload_capsule_state(std::size_t k);
+  void allocate_capsule_pools(std::uint32_t capacity);
+  /// Grows the capsule pools to hold `needed` entries (keeping the current pool) after a halt;
+  /// the mesh evaluation of the halted step is redone too.
+  void grow_capsule_pools(DeviceControl& control);
+  /// Grows whichever pool overflowed; false when the halt is not a pool overflow.
+  bool grow_overflowed_pool(DeviceControl& control);
+  /// The capsule alarm's message (the reference's wording; at the start, that of its
+  /// InvalidSceneError).
+  std::string capsule_alarm_message(const DeviceControl& control, std::int64_t& particle,
+                                    bool at_start) const;
   [[noreturn]] void throw_blow_up(const DeviceControl& control, bool at_start);
   void check_halt(const DeviceControl& control, bool at_start);
 
@@ -133,6 +151,20 @@ class Engine final : public EngineBase {
   std::vector<HostMesh> meshes_;
   std::vector<DeviceMesh> device_meshes_;
   DeviceMesh* device_mesh_table_ = nullptr;
+  struct HostChain {
+    std::vector<Vec3> positions;
+    std::vector<Vec3> velocities;
+    std::vector<Vec3> angular_velocities;
+    std::vector<int> segment_nodes;  ///< 2 per segment
+    std::vector<double> radii;
+    /// [positions | velocities | angular velocities | segment lower corners | upper corners] in
+    /// one device buffer, so that a motion update is one copy.
+    Vec3* device_state = nullptr;
+    std::vector<Vec3> staging;
+  };
+  std::vector<HostChain> chains_;
+  std::vector<DeviceCapsuleChain> device_chains_;
+  DeviceCapsuleChain* device_chain_table_ = nullptr;
   double rayleigh_time_step_ = 0.0;
   bool broken_ = false;
   std::string broken_message_;
@@ -210,6 +242,7 @@ Engine<Real>::Engine(const Scene& input, const BackendOptions& options, const Cu
   }
 
   setup_meshes();
+  setup_capsules();
 
   // Particles in scene order; the first rebuild sorts them.
   std::vector<Double4> position(n);
@@ -278,8 +311,7 @@ Engine<Real>::Engine(const Scene& input, const BackendOptions& options, const Cu
   for (;;) {
     executor_->initial_evaluation();
     DeviceControl control = read_control();
-    if (control.halt_reason != kHaltMeshPoolOverflow) break;
-    grow_mesh_pools(control);
+    if (!grow_overflowed_pool(control)) break;
   }
   check_halt(read_control(), true);
   const std::vector<double> r = reduced();
@@ -641,6 +673,369 @@ std::string Engine<Real>::mesh_alarm_message(const DeviceControl& control,
 }
 
 template <typename Real>
+void Engine<Real>::setup_capsules() {
+  const Scene& scene = scene_;
+  if (scene.capsules.empty()) return;
+  if (scene.capsules.size() > 0xffffu) {
+    throw InvalidSceneError(fmt::format(
+        "capsules: {} chains exceed the CUDA backend's limit of {}", scene.capsules.size(), 0xffff));
+  }
+  const auto finite = [](Vec3 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+  };
+  std::size_t total_segments = 0;
+  for (std::size_t k = 0; k < scene.capsules.size(); ++k) {
+    // The reference's validation (CapsuleWallSet), in its order, with its messages.
+    const CapsuleChain& in = scene.capsules[k];
+    const std::string key = fmt::format("capsules[{}]", k);
+    const std::string named = fmt::format("(chain \"{}\")", in.name);
+    if (in.material < 0 || static_cast<std::size_t>(in.material) >= scene.materials.size()) {
+      throw InvalidSceneError(fmt::format("{}.material = {} names no material (the scene has {}) {}",
+                                          key, in.material, scene.materials.size(), named));
+    }
+    if (in.segments.empty()) {
+      throw InvalidSceneError(fmt::format("{}.segments is empty {}", key, named));
+    }
+    if (in.radii.size() != in.segments.size()) {
+      throw InvalidSceneError(fmt::format("{}.radii has {} entries but {}.segments has {} {}", key,
+                                          in.radii.size(), key, in.segments.size(), named));
+    }
+    HostChain c;
+    c.positions = in.nodes;
+    for (std::size_t v = 0; v < in.nodes.size(); ++v) {
+      if (!finite(in.nodes[v])) {
+        throw InvalidSceneError(fmt::format("{}.nodes[{}] is not finite {}", key, v, named));
+      }
+    }
+    const auto node_rates = [&](const std::vector<Vec3>& given, const char* field) {
+      if (given.empty()) return std::vector<Vec3>(in.nodes.size(), Vec3{});
+      if (given.size() != in.nodes.size()) {
+        throw InvalidSceneError(fmt::format("{}.{} has {} entries but the chain has {} nodes", key,
+                                            field, given.size(), in.nodes.size()));
+      }
+      for (std::size_t v = 0; v < given.size(); ++v) {
+        if (!finite(given[v])) {
+          throw InvalidSceneError(fmt::format("{}.{}[{}] is not finite", key, field, v));
+        }
+      }
+      return given;
+    };
+    c.velocities = node_rates(in.node_velocities, "node_velocities");
+    c.angular_velocities = node_rates(in.node_angular_velocities, "node_angular_velocities");
+    for (std::size_t e = 0; e < in.segments.size(); ++e) {
+      const double rho = in.radii[e];
+      if (!(rho > 0.0) || !std::isfinite(rho)) {
+        throw InvalidSceneError(
+            fmt::format("{}.radii[{}] = {} must be > 0 and finite {}", key, e, rho, named));
+      }
+      const auto& ids = in.segments[e];
+      for (std::int32_t id : ids) {
+        if (id < 0 || static_cast<std::size_t>(id) >= in.nodes.size()) {
+          throw InvalidSceneError(fmt::format(
+              "{}.segments[{}] names node {}, but the chain has {} nodes {}", key, e, id,
+              in.nodes.size(), named));
+        }
+      }
+      const Vec3 a = in.nodes[static_cast<std::size_t>(ids[0])];
+      const Vec3 b = in.nodes[static_cast<std::size_t>(ids[1])];
+      // No axis direction: the closest-point parameter t would divide by zero.
+      if (!(squared_norm(b - a) > 0.0)) {
+        throw InvalidSceneError(fmt::format("{}.segments[{}] = ({}, {}) has zero length {}", key,
+                                            e, ids[0], ids[1], named));
+      }
+      c.segment_nodes.insert(c.segment_nodes.end(), {ids[0], ids[1]});
+    }
+    c.radii = in.radii;
+    const std::size_t nodes = c.positions.size();
+    const std::size_t segments = c.radii.size();
+    c.device_state = allocate<Vec3>(3 * nodes + 2 * segments);
+    c.staging.resize(3 * nodes + 2 * segments);
+    int* segment_nodes = allocate<int>(c.segment_nodes.size());
+    executor_->upload(segment_nodes, c.segment_nodes.data(), c.segment_nodes.size() * sizeof(int));
+    auto* radii = allocate<double>(segments);
+    executor_->upload(radii, c.radii.data(), segments * sizeof(double));
+    std::vector<int> node_start(nodes + 1);
+    std::vector<int> node_segments(2 * segments);
+    build_node_segments(c.segment_nodes.data(), static_cast<int>(segments),
+                        static_cast<int>(nodes), node_start.data(), node_segments.data());
+    int* start = allocate<int>(node_start.size());
+    executor_->upload(start, node_start.data(), node_start.size() * sizeof(int));
+    int* members = allocate<int>(node_segments.size());
+    executor_->upload(members, node_segments.data(), node_segments.size() * sizeof(int));
+    DeviceCapsuleChain d;
+    d.positions = c.device_state;
+    d.velocities = c.device_state + nodes;
+    d.angular_velocities = c.device_state + 2 * nodes;
+    d.segment_lower = c.device_state + 3 * nodes;
+    d.segment_upper = c.device_state + 3 * nodes + segments;
+    d.segment_nodes = segment_nodes;
+    d.radii = radii;
+    d.node_segment_start = start;
+    d.node_segments = members;
+    d.node_count = static_cast<std::int32_t>(nodes);
+    d.segment_count = static_cast<std::int32_t>(segments);
+    d.material = in.material;
+    total_segments += segments;
+    chains_.push_back(std::move(c));
+    device_chains_.push_back(d);
+  }
+  device_chain_table_ = allocate<DeviceCapsuleChain>(device_chains_.size());
+  for (std::size_t k = 0; k < chains_.size(); ++k) upload_capsule_state(k);
+  DeviceCapsules& d = constants_.capsules;
+  d.count = static_cast<std::int32_t>(chains_.size());
+  d.chains = device_chain_table_;
+  const std::size_t n = scene.particles.size();
+  for (auto& slot : d.slot) {
+    slot = allocate<Int2>(n * chains_.size());
+    executor_->fill_bytes(slot, 0xff, n * chains_.size() * sizeof(Int2));  // -1: no history
+  }
+  d.contribution_of = allocate<std::int32_t>(n);
+  executor_->fill_bytes(d.contribution_of, 0xff, n * sizeof(std::int32_t));
+  // A strut element is touched by a few tens of spheres at most; grown when an evaluation needs
+  // more.
+  const std::size_t automatic = std::max<std::size_t>(4096, 32 * total_segments);
+  const std::size_t wanted = tuning_.capsule_contact_capacity > 0
+                                 ? static_cast<std::size_t>(tuning_.capsule_contact_capacity)
+                                 : automatic;
+  allocate_capsule_pools(static_cast<std::uint32_t>(std::min<std::size_t>(wanted, 0x7fffffff)));
+}
+
+template <typename Real>
+void Engine<Real>::allocate_capsule_pools(std::uint32_t capacity) {
+  DeviceCapsules& d = constants_.capsules;
+  for (auto& pool : d.pool) pool = allocate<CapsulePoolEntry>(capacity);
+  d.contribution = allocate<CapsuleContribution>(capacity);
+  d.capacity = capacity;
+}
+
+template <typename Real>
+void Engine<Real>::grow_capsule_pools(DeviceControl& control) {
+  executor_->synchronize();
+  DeviceCapsules& d = constants_.capsules;
+  const std::uint32_t capacity =
+      std::max(2 * d.capacity, control.capsule_needed + control.capsule_needed / 2);
+  // Keep the current pool (the history the redone evaluation reads); the other is rewritten.
+  const std::uint32_t current = control.capsule_parity;
+  CapsulePoolEntry* kept = d.pool[current];
+  CapsulePoolEntry* fresh = allocate<CapsulePoolEntry>(capacity);
+  executor_->copy(fresh, kept, static_cast<std::size_t>(control.capsule_used[current]) *
+                                   sizeof(CapsulePoolEntry));
+  release(kept);
+  release(d.pool[1u - current]);
+  release(d.contribution);
+  d.pool[current] = fresh;
+  d.pool[1u - current] = allocate<CapsulePoolEntry>(capacity);
+  d.contribution = allocate<CapsuleContribution>(capacity);
+  d.capacity = capacity;
+  control.halt_reason = kHaltNone;
+  control.capsule_used[1u - current] = 0u;
+  control.capsule_contributions = 0u;
+  control.capsule_needed = 0u;
+  control.capsule_alarm = ~0ull;
+  // The mesh evaluation of this step ran and was not made current (the capsule evaluation makes
+  // both current together): it is redone from the same history.
+  control.mesh_used[1u - control.mesh_parity] = 0u;
+  control.mesh_contributions = 0u;
+  control.mesh_alarm = ~0ull;
+  control.blow_up_key = ~0ull;
+  write_control(control);
+  executor_->bind(a_);
+}
+
+template <typename Real>
+bool Engine<Real>::grow_overflowed_pool(DeviceControl& control) {
+  if (control.halt_reason == kHaltMeshPoolOverflow) {
+    grow_mesh_pools(control);
+    return true;
+  }
+  if (control.halt_reason == kHaltCapsulePoolOverflow) {
+    grow_capsule_pools(control);
+    return true;
+  }
+  return false;
+}
+
+template <typename Real>
+void Engine<Real>::upload_capsule_state(std::size_t k) {
+  HostChain& c = chains_[k];
+  const std::size_t nodes = c.positions.size();
+  const std::size_t segments = c.radii.size();
+  std::copy(c.positions.begin(), c.positions.end(), c.staging.begin());
+  std::copy(c.velocities.begin(), c.velocities.end(),
+            c.staging.begin() + static_cast<std::ptrdiff_t>(nodes));
+  std::copy(c.angular_velocities.begin(), c.angular_velocities.end(),
+            c.staging.begin() + static_cast<std::ptrdiff_t>(2 * nodes));
+  Vec3* lower = c.staging.data() + 3 * nodes;
+  Vec3* upper = lower + segments;
+  Vec3 chain_lower{1e300, 1e300, 1e300};
+  Vec3 chain_upper{-1e300, -1e300, -1e300};
+  for (std::size_t e = 0; e < segments; ++e) {
+    const Vec3 a = c.positions[static_cast<std::size_t>(c.segment_nodes[2 * e])];
+    const Vec3 b = c.positions[static_cast<std::size_t>(c.segment_nodes[2 * e + 1])];
+    const double rho = c.radii[e];
+    const Vec3 lo{std::min(a.x, b.x) - rho, std::min(a.y, b.y) - rho, std::min(a.z, b.z) - rho};
+    const Vec3 hi{std::max(a.x, b.x) + rho, std::max(a.y, b.y) + rho, std::max(a.z, b.z) + rho};
+    lower[e] = lo;
+    upper[e] = hi;
+    chain_lower = {std::min(chain_lower.x, lo.x), std::min(chain_lower.y, lo.y),
+                   std::min(chain_lower.z, lo.z)};
+    chain_upper = {std::max(chain_upper.x, hi.x), std::max(chain_upper.y, hi.y),
+                   std::max(chain_upper.z, hi.z)};
+  }
+  executor_->upload(c.device_state, c.staging.data(), c.staging.size() * sizeof(Vec3));
+  device_chains_[k].lower = chain_lower;
+  device_chains_[k].upper = chain_upper;
+  executor_->upload(device_chain_table_ + k, &device_chains_[k], sizeof(DeviceCapsuleChain));
+}
+
+template <typename Real>
+void Engine<Real>::set_capsule_motion(std::size_t chain, const std::vector<Vec3>& positions,
+                                      const std::vector<Vec3>& velocities,
+                                      const std::vector<Vec3>& angular_velocities) {
+  if (chain >= chains_.size()) {
+    throw InvalidSceneError(fmt::format(
+        "set_capsule_motion: capsules[{}] does not exist (the scene has {} capsule chains)", chain,
+        chains_.size()));
+  }
+  HostChain& c = chains_[chain];
+  const std::string& name = scene_.capsules[chain].name;
+  const std::size_t nodes = c.positions.size();
+  if (positions.size() != nodes || velocities.size() != nodes ||
+      angular_velocities.size() != nodes) {
+    throw InvalidSceneError(fmt::format(
+        "set_capsule_motion: capsules[{}] (\"{}\") has {} nodes; got {} positions, {} velocities "
+        "and {} angular velocities",
+        chain, name, nodes, positions.size(), velocities.size(), angular_velocities.size()));
+  }
+  const auto finite = [](Vec3 v) {
+    return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+  };
+  for (std::size_t v = 0; v < nodes; ++v) {
+    if (!finite(positions[v]) || !finite(velocities[v]) || !finite(angular_velocities[v])) {
+      throw InvalidSceneError(fmt::format(
+          "set_capsule_motion: capsules[{}] (\"{}\") node {} has a non-finite position, "
+          "velocity or angular velocity",
+          chain, name, v));
+    }
+  }
+  for (std::size_t e = 0; e < c.radii.size(); ++e) {
+    const Vec3 a = positions[static_cast<std::size_t>(c.segment_nodes[2 * e])];
+    const Vec3 b = positions[static_cast<std::size_t>(c.segment_nodes[2 * e + 1])];
+    if (!(squared_norm(b - a) > 0.0)) {
+      throw InvalidSceneError(fmt::format(
+          "set_capsule_motion: capsules[{}] (\"{}\").segments[{}] has zero length (its nodes "
+          "coincide)",
+          chain, name, e));
+    }
+  }
+  c.positions = positions;
+  c.velocities = velocities;
+  c.angular_velocities = angular_velocities;
+  upload_capsule_state(chain);
+}
+
+template <typename Real>
+std::vector<CapsuleContactForce> Engine<Real>::capsule_contacts() const {
+  std::vector<CapsuleContactForce> out;
+  if (chains_.empty()) return out;
+  const DeviceControl control = read_control();
+  const std::uint32_t parity = control.capsule_parity;
+  const std::uint32_t used = control.capsule_used[parity];
+  std::vector<CapsulePoolEntry> entries(used);
+  executor_->download(entries.data(), constants_.capsules.pool[parity],
+                      used * sizeof(CapsulePoolEntry));
+  // Pool places depend on thread timing; the reference's order is particle, chain, contact.
+  std::sort(entries.begin(), entries.end(),
+            [](const CapsulePoolEntry& a, const CapsulePoolEntry& b) {
+              if (a.particle != b.particle) return a.particle < b.particle;
+              if (a.chain != b.chain) return a.chain < b.chain;
+              return a.order < b.order;
+            });
+  out.reserve(used);
+  for (const CapsulePoolEntry& e : entries) {
+    CapsuleContactForce r;
+    r.chain = e.chain;
+    r.segment = e.segment;
+    r.particle = e.particle;
+    r.point = e.point;
+    r.axis_point = e.axis_point;
+    r.axis_parameter = e.axis_parameter;
+    r.force = e.force_on_capsule;
+    r.torque = e.torque_on_capsule;
+    r.overlap = e.overlap;
+    out.push_back(r);
+  }
+  return out;
+}
+
+template <typename Real>
+std::string Engine<Real>::capsule_alarm_message(const DeviceControl& control,
+                                                std::int64_t& particle, bool at_start) const {
+  const unsigned long long alarm = control.capsule_alarm;
+  const auto kind = static_cast<std::uint32_t>(alarm >> 62);
+  const auto identity = static_cast<std::int64_t>((alarm >> 16) & 0x7fffffffull);
+  const auto chain = static_cast<std::int32_t>(alarm & 0xffffull);
+  particle = identity;
+  const auto chain_name = [this](std::int32_t k) {
+    return fmt::format("capsules[{}] (\"{}\")", k,
+                       scene_.capsules[static_cast<std::size_t>(k)].name);
+  };
+  if (kind == kMeshAlarmOverCapacity) {
+    return fmt::format("particle {} touches more than {} elements of {} at once", identity,
+                       kMaxCapsuleContactsPerSphere, chain_name(chain));
+  }
+  // The contacts of the evaluation that raised the alarm (its pool was not made current), in
+  // the reference's order (particle, chain, contact).
+  const std::uint32_t parity = 1u - control.capsule_parity;
+  const std::uint32_t used = std::min(control.capsule_used[parity], constants_.capsules.capacity);
+  std::vector<CapsulePoolEntry> entries(used);
+  executor_->download(entries.data(), constants_.capsules.pool[parity],
+                      used * sizeof(CapsulePoolEntry));
+  std::sort(entries.begin(), entries.end(),
+            [](const CapsulePoolEntry& a, const CapsulePoolEntry& b) {
+              if (a.particle != b.particle) return a.particle < b.particle;
+              if (a.chain != b.chain) return a.chain < b.chain;
+              return a.order < b.order;
+            });
+  if (kind == kMeshAlarmNonFinite) {
+    // The first non-finite contact of the first particle that has one.
+    std::int32_t segment = -1;
+    for (const CapsulePoolEntry& e : entries) {
+      if (e.particle == identity && e.chain == chain &&
+          !(std::isfinite(e.force_on_capsule.x) && std::isfinite(e.force_on_capsule.y) &&
+            std::isfinite(e.force_on_capsule.z) && std::isfinite(e.torque_on_capsule.x) &&
+            std::isfinite(e.torque_on_capsule.y) && std::isfinite(e.torque_on_capsule.z))) {
+        segment = e.segment;
+        break;
+      }
+    }
+    const std::string what = fmt::format("non-finite capsule contact force (with {}.segments[{}])",
+                                         chain_name(chain), segment);
+    return at_start ? what : fmt::format("{} of particle {}", what, identity);
+  }
+  // The largest overlap ratio, the first in that order.
+  double worst = 0.0;
+  std::int32_t worst_chain = chain;
+  std::int32_t worst_segment = -1;
+  for (const CapsulePoolEntry& e : entries) {
+    const double r = scene_.particles.radius[static_cast<std::size_t>(e.particle)];
+    const double rho =
+        chains_[static_cast<std::size_t>(e.chain)].radii[static_cast<std::size_t>(e.segment)];
+    const double ratio = e.overlap / std::min(r, rho);
+    if (ratio > worst) {
+      worst = ratio;
+      particle = e.particle;
+      worst_chain = e.chain;
+      worst_segment = e.segment;
+    }
+  }
+  return fmt::format(
+      "particle {} overlaps {}.segments[{}] by {:.4g} of the smaller of its radius and the "
+      "tube's (safety.max_overlap_fraction = {})",
+      particle, chain_name(worst_chain), worst_segment, worst, constants_.max_overlap_fraction);
+}
+
+template <typename Real>
 std::vector<double> Engine<Real>::bond_totals() const {
   std::vector<double> out(kBondTermCount, 0.0);
   const DeviceBonds& d = constants_.bonds;
@@ -768,9 +1163,8 @@ void Engine<Real>::advance(std::int64_t steps) {
     with_drift = false;
     fused_left -= chunk;
     DeviceControl control = read_control();
-    if (control.halt_reason == kHaltMeshPoolOverflow) {
-      // The run stopped at the mesh evaluation of this step (nothing of the step changed yet).
-      grow_mesh_pools(control);
+    if (grow_overflowed_pool(control)) {
+      // The run stopped at the wall evaluations of this step (nothing of the step changed yet).
       fused_left = target - read_control().step;
       continue;
     }
@@ -803,6 +1197,14 @@ void Engine<Real>::check_halt(const DeviceControl& control, bool at_start) {
           "backend lists at most that many candidate triangles per sphere and mesh (use a "
           "coarser mesh or the CPU reference)",
           kMaxMeshCandidates, control.step);
+      throw Error(broken_message_);
+    case kHaltCapsuleCandidates:
+      broken_ = true;
+      broken_message_ = fmt::format(
+          "a sphere's box reaches more than {} elements of one capsule chain at step {}; the CUDA "
+          "backend lists at most that many candidate elements per sphere and chain (use longer "
+          "elements or the CPU reference)",
+          kMaxCapsuleCandidates, control.step);
       throw Error(broken_message_);
     case kHaltWallOverflow:
       broken_ = true;
@@ -905,10 +1307,15 @@ void Engine<Real>::throw_blow_up(const DeviceControl& control, bool at_start) {
       throw InvalidSceneError(broken_message_);
     }
   } else if (kind == kBlowUpMesh) {
-    what = mesh_alarm_message(control, particle);
+    // The mesh contacts are evaluated first: their alarm wins (the capsule kernel did not run).
+    const bool mesh = control.mesh_alarm != ~0ull;
+    what = mesh ? mesh_alarm_message(control, particle)
+                : capsule_alarm_message(control, particle, at_start);
     if (at_start) {
       const bool non_finite = (control.mesh_alarm >> 62) == kMeshAlarmNonFinite;
-      broken_message_ = "at the start: " + (non_finite ? std::string("non-finite mesh contact force") : what);
+      broken_message_ =
+          "at the start: " +
+          (mesh && non_finite ? std::string("non-finite mesh contact force") : what);
       throw InvalidSceneError(broken_message_);
     }
   } else if (kind == kBlowUpNonFiniteAfterDrift) {

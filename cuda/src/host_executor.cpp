@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "bond_body.hpp"
+#include "capsule_body.hpp"
 #include "executor.hpp"
 #include "mesh_body.hpp"
 #include "neighbour_body.hpp"
@@ -161,6 +162,10 @@ class HostExecutor final : public Executor<Real> {
         evaluate_meshes(parity, list_parity, step, dt);
         if (control.halt_reason != kHaltNone) return;
       }
+      if (c.capsules.count != 0) {  // after the meshes, as in the reference
+        evaluate_capsules(parity, list_parity, step, dt);
+        if (control.halt_reason != kHaltNone) return;
+      }
       update_bonds(parity, list_parity, dt);
     }
     for (std::uint32_t b = 0; b < c.block_count; ++b) {
@@ -249,7 +254,42 @@ class HostExecutor final : public Executor<Real> {
       }
     }
     if (overflow) control.halt_reason = kHaltMeshPoolOverflow;
-    finish_mesh_evaluation(control);
+    finish_mesh_evaluation(control, a_.constants.capsules.count != 0);
+  }
+
+  /// The capsule kernel: every particle once, in sorted order (as evaluate_meshes).
+  void evaluate_capsules(std::uint32_t parity, std::uint32_t list_parity, std::int64_t step,
+                         double dt) {
+    DeviceControl& control = *a_.control;
+    const std::uint32_t capsule_parity = control.capsule_parity;
+    const auto take = [&](int which, std::uint32_t amount) {
+      std::uint32_t& counter =
+          which == 0 ? control.capsule_used[1u - capsule_parity] : control.capsule_contributions;
+      const std::uint32_t first = counter;
+      counter += amount;
+      return first;
+    };
+    bool overflow = false;
+    for (std::uint32_t k = 0; k < a_.constants.particle_count; ++k) {
+      CapsuleThreadTerms t;
+      evaluate_capsule_particle(a_, parity, list_parity, capsule_parity, dt, k, t, take);
+      if (t.candidates_overflow && control.halt_reason == kHaltNone) {
+        control.halt_reason = kHaltCapsuleCandidates;
+      }
+      if (t.pool_overflow) {
+        overflow = true;
+        control.capsule_needed = std::max(control.capsule_needed, t.needed);
+      }
+      if (t.alarm != ~0ull) {
+        control.capsule_alarm = std::min(control.capsule_alarm, t.alarm);
+        const auto identity = static_cast<std::int32_t>((t.alarm >> 16) & 0x7fffffffull);
+        control.blow_up_key =
+            std::min(control.blow_up_key, blow_up_key(step, kBlowUpMesh, identity));
+        if (control.halt_reason == kHaltNone) control.halt_reason = kHaltBlowUp;
+      }
+    }
+    if (overflow) control.halt_reason = kHaltCapsulePoolOverflow;
+    finish_capsule_evaluation(control, a_.constants.meshes.count != 0);
   }
 
   /// The per-bond kernel: every bond once, block partial sums as on the device.

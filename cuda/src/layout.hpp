@@ -12,6 +12,7 @@
 #include "touchdown/contact/absorbing_boundary.hpp"
 #include "touchdown/contact/pair_properties.hpp"
 #include "touchdown/contact/parallel_bond.hpp"
+#include "touchdown/contact/sphere_capsule_chain.hpp"
 #include "touchdown/contact/sphere_triangle.hpp"
 #include "touchdown/core/host_device.hpp"
 #include "touchdown/core/vec3.hpp"
@@ -199,6 +200,69 @@ struct DeviceMeshes {
   std::uint32_t* near = nullptr;
 };
 
+/// One capsule (beam) chain wall on the device (capsule_body.hpp): the elements of a strut, each
+/// the capsule of its segment between two nodes. The host uploads the node state and the boxes
+/// (from the same positions, with the reference's min/max) at every set_capsule_motion.
+struct DeviceCapsuleChain {
+  const Vec3* positions = nullptr;           ///< [nodes], m
+  const Vec3* velocities = nullptr;          ///< [nodes], m/s
+  const Vec3* angular_velocities = nullptr;  ///< [nodes], rad/s
+  const Vec3* segment_lower = nullptr;       ///< [segments] box of each capsule (radius included)
+  const Vec3* segment_upper = nullptr;
+  const int* segment_nodes = nullptr;  ///< 2 per segment: node a, node b
+  const double* radii = nullptr;       ///< [segments], m
+  const int* node_segment_start = nullptr;  ///< [nodes + 1] (build_node_segments)
+  const int* node_segments = nullptr;       ///< [2 segments]
+  Vec3 lower;  ///< box of all the chain's capsules
+  Vec3 upper;
+  std::int32_t node_count = 0;
+  std::int32_t segment_count = 0;
+  std::int32_t material = 0;
+  std::int32_t pad = 0;
+};
+
+/// One kept sphere-capsule contact of the last evaluation: its history (read by the next
+/// evaluation) and its record (Backend::capsule_contacts).
+struct CapsulePoolEntry {
+  CapsuleContactHistory history;
+  Vec3 point;       ///< where the force acts on the capsule, m
+  Vec3 axis_point;  ///< closest point of the element's axis, m
+  Vec3 force_on_capsule;   ///< N
+  Vec3 torque_on_capsule;  ///< N m (besides the force at `point`)
+  double axis_parameter;
+  double overlap;
+  std::int32_t segment;
+  std::int32_t particle;  ///< identity
+  std::int32_t chain;
+  std::int32_t order;  ///< contact number within (particle, chain)
+};
+
+/// The sum of one particle's capsule contacts (the shared routine's) and the largest S_n / m of
+/// them (for the stable-step estimate of a blow-up diagnosis).
+struct CapsuleContribution {
+  CapsuleParticleContribution sum;
+  double max_frequency_squared;
+};
+
+/// Candidate elements of one sphere and one chain that fit a team's list; a sphere whose grown
+/// box reaches more elements halts the run with an error (never a silent truncation).
+constexpr int kMaxCapsuleCandidates = 256;
+
+/// The capsule chains and their contact pools, organised as the mesh pools (DeviceMeshes): double
+/// buffered, entries taken by an atomic counter, a slot per (identity, chain).
+struct DeviceCapsules {
+  std::int32_t count = 0;
+  const DeviceCapsuleChain* chains = nullptr;
+  std::uint32_t capacity = 0;  ///< entries of each pool, and contributions
+  CapsulePoolEntry* pool[2] = {nullptr, nullptr};
+  Int2* slot[2] = {nullptr, nullptr};  ///< [n * count] by (identity, chain): first entry, count
+  CapsuleContribution* contribution = nullptr;  ///< [capacity]
+  std::int32_t* contribution_of = nullptr;      ///< [n] by sorted index, -1: no capsule contact
+  /// Device only (set by the device executor): [1 + n], the number of particles inside a grown
+  /// chain box, then their sorted indices (scan kernel -> contact kernel, which empties it).
+  std::uint32_t* near = nullptr;
+};
+
 /// Cell grid of the neighbour search, computed on the device at each rebuild.
 struct GridParameters {
   double origin[3];
@@ -215,12 +279,16 @@ enum HaltReason : std::uint32_t {
   kHaltWallOverflow = 3,
   kHaltMeshPoolOverflow = 4,  ///< more mesh contacts than the pool holds: grown, then resumed
   kHaltMeshCandidates = 5,    ///< a sphere reaches more than kMaxMeshCandidates triangles
+  kHaltCapsulePoolOverflow = 6,  ///< more capsule contacts than the pool holds: grown, resumed
+  kHaltCapsuleCandidates = 7,    ///< a sphere reaches more than kMaxCapsuleCandidates elements
 };
 
 /// What was detected, in the order the CPU reference checks (the smaller wins at equal steps).
 enum BlowUpKind : std::uint32_t {
   kBlowUpNonFiniteAfterDrift = 0,  ///< position or half-step velocity
-  kBlowUpMesh = 1,                 ///< a mesh alarm (checked before the gather; mesh_alarm says which)
+  /// A wall alarm, checked before the gather: mesh_alarm says which, else capsule_alarm (the
+  /// capsule contacts are evaluated after the mesh contacts, as in the reference).
+  kBlowUpMesh = 1,
   kBlowUpNonFiniteForce = 2,       ///< force, torque or velocity after the kick
   kBlowUpOverlap = 3,              ///< overlap beyond the safety fraction
 };
@@ -264,6 +332,12 @@ struct DeviceControl {
   std::uint32_t mesh_contributions = 0;  ///< contributions taken by the running evaluation
   std::uint32_t mesh_needed = 0;         ///< entries an overflowing evaluation asked for
   unsigned long long mesh_alarm = ~0ull;  ///< smallest mesh_alarm_key; ~0 when none
+  std::uint32_t capsule_parity = 0;         ///< as mesh_parity, for the capsule pools
+  std::uint32_t capsule_used[2] = {0, 0};
+  std::uint32_t capsule_contributions = 0;
+  std::uint32_t capsule_needed = 0;
+  /// Smallest mesh_alarm_key (kind, identity, chain) of the capsule contacts; ~0 when none.
+  unsigned long long capsule_alarm = ~0ull;
   std::int64_t step = 0;        ///< positions are those of this step
   std::int64_t rebuilds = 0;    ///< list builds since the start
   std::int64_t last_rebuild_step = 0;
@@ -298,6 +372,7 @@ struct RunConstants {
   DeviceBonds bonds;
   DeviceAbsorbing absorbing;
   DeviceMeshes meshes;
+  DeviceCapsules capsules;
 };
 
 /// Quantities summed per block over all steps since the start, in this order. The works follow

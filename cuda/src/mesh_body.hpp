@@ -396,9 +396,12 @@ TD_HOST_DEVICE TD_INLINE void evaluate_mesh_particle(const KernelArguments<Real>
 }
 
 /// Single-thread end of a mesh evaluation: the new pool becomes current and the old one's
-/// counter is reset for the next evaluation.
-TD_HOST_DEVICE TD_INLINE void finish_mesh_evaluation(DeviceControl& control) {
-  if (control.halt_reason != kHaltNone) return;
+/// counter is reset for the next evaluation. With capsule walls the capsule evaluation that
+/// follows makes both current together (`deferred`), so that either halting for a pool growth
+/// leaves the step's history untouched.
+TD_HOST_DEVICE TD_INLINE void finish_mesh_evaluation(DeviceControl& control,
+                                                     bool deferred = false) {
+  if (control.halt_reason != kHaltNone || deferred) return;
   control.mesh_parity ^= 1u;
   control.mesh_used[1u - control.mesh_parity] = 0u;
   control.mesh_contributions = 0u;

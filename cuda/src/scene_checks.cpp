@@ -202,15 +202,8 @@ Scene checked_scene(const Scene& input) {
   }
   check_periodic_box(scene, effective_skin(scene));
   check_planes(scene);
-  // Bonds, absorbing planes and triangle-mesh walls are validated where they are set up
-  // (bond_setup.cpp, engine.cpp), with the reference's rules and messages.
-  // Not simulated by this backend yet: a clear refusal, never a silent omission (the capsule
-  // kernel replaces this check when it lands).
-  if (!scene.capsules.empty()) {
-    reject(
-        "capsules: the CUDA backend does not simulate capsule (beam) walls yet; run this scene on "
-        "the CPU reference (--backend cpu)");
-  }
+  // Bonds, absorbing planes, triangle-mesh walls and capsule chains are validated where they are
+  // set up (bond_setup.cpp, engine.cpp), with the reference's rules and messages.
   return scene;
 }
 

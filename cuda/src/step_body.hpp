@@ -306,6 +306,7 @@ struct Gathered {
   double wall_normal_damping_rate = 0.0;  ///< N . V of the wall contacts (W)
   double wall_tangential_rate = 0.0;      ///< T . V of the wall contacts (W)
   double wall_power = 0.0;                ///< F . V of the wall contacts (W)
+  double wall_rolling_rate = 0.0;         ///< M_r . W of the capsule contacts (W)
   Vec3 boundary_dashpot;                  ///< Lysmer dashpot forces of the absorbing planes
   Vec3 boundary_reaction;                 ///< their static reactions F_0
   bool composed = false;
@@ -618,6 +619,33 @@ TD_HOST_DEVICE TD_INLINE Gathered<Real> gather_contacts(const KernelArguments<Re
       }
     }
   }
+  // Capsule (beam) chain walls: evaluated before the gather after the meshes (capsule_body.hpp),
+  // added after the mesh contribution (the reference's order).
+  if (c.capsules.count != 0) {
+    const std::int32_t place = c.capsules.contribution_of[k];
+    if (place >= 0) {
+      const CapsuleContribution& contribution = c.capsules.contribution[place];
+      const CapsuleParticleContribution& m = contribution.sum;
+      g.force += m.force;
+      g.torque += m.torque;
+      g.damping_force += narrow<Real>(m.damping_force);
+      g.tangential_force += narrow<Real>(m.tangential_force);
+      g.tangential_torque += narrow<Real>(m.tangential_torque);
+      g.rolling_torque += narrow<Real>(m.rolling_torque);
+      g.wall_normal_damping_rate += m.damping_wall_power;
+      g.wall_tangential_rate += m.tangential_wall_power;
+      g.wall_rolling_rate += m.rolling_wall_power;
+      g.wall_power += m.wall_power;
+      t.accumulated[kTangentialDampingWork] += m.tangential_damping_work;
+      if (contribution.max_frequency_squared > t.accumulated[kMaxFrequencySquared]) {
+        t.accumulated[kMaxFrequencySquared] = contribution.max_frequency_squared;
+      }
+      if (kRecord) {
+        t.instant[kNormalElastic] += m.normal_elastic;
+        t.instant[kTangentialElastic] += m.tangential_elastic;
+      }
+    }
+  }
   return g;
 }
 
@@ -644,9 +672,11 @@ TD_HOST_DEVICE TD_INLINE void drift_particle(const KernelArguments<Real>& a,
   }
 }
 
-/// Whether the scene has bonds, absorbing planes or meshes (the step kernels' kExtras).
+/// Whether the scene has bonds, absorbing planes, meshes or capsule chains (the step kernels'
+/// kExtras).
 TD_HOST_DEVICE TD_INLINE bool has_extras(const RunConstants& c) {
-  return c.bonds.count != 0u || c.absorbing.entry_count != 0u || c.meshes.count != 0;
+  return c.bonds.count != 0u || c.absorbing.entry_count != 0u || c.meshes.count != 0 ||
+         c.capsules.count != 0;
 }
 
 /// One particle's share of a step in the given mode. Reads state[parity], writes
@@ -684,7 +714,9 @@ TD_HOST_DEVICE TD_INLINE void step_particle(const KernelArguments<Real>& a, std:
     const double tangential_rate =
         g.wall_tangential_rate -
         (dot(widen(g.tangential_force), v) + dot(widen(g.tangential_torque), w));
-    const double rolling_rate = -dot(widen(g.rolling_torque), w);
+    double rolling_rate = -dot(widen(g.rolling_torque), w);
+    // A rotating capsule's share (its M_r . W; the reference adds it to the same rate).
+    if (kExtras && c.capsules.count != 0) rolling_rate = g.wall_rolling_rate + rolling_rate;
     double boundary_damping_rate = 0.0;
     double wall_power = g.wall_power;
     if (kExtras && c.absorbing.entry_count != 0u) {

@@ -6,6 +6,7 @@
 // contact law, FMA allowed).
 
 #include "bond_body.hpp"
+#include "capsule_body.hpp"
 #include "device_common.cuh"
 #include "device_launch.hpp"
 #include "mesh_body.hpp"
@@ -223,7 +224,7 @@ __global__ void __launch_bounds__(kMeshContactBlockSize)
     }
   }
   if (last_block_done(control) && threadIdx.x == 0) {
-    finish_mesh_evaluation(*control);
+    finish_mesh_evaluation(*control, a.constants.capsules.count != 0);
     a.constants.meshes.near[0] = 0u;
   }
 }
@@ -241,6 +242,102 @@ void launch_meshes_impl(const KernelArguments<Real>& a, double dt, cudaStream_t 
   mesh_scan_kernel<Real><<<a.constants.block_count, kBlockSize, 0, stream>>>(a);
   TD_CUDA(cudaGetLastError());
   mesh_kernel<Real><<<mesh_contact_blocks(a.constants), kMeshContactBlockSize, 0, stream>>>(a, dt);
+  TD_CUDA(cudaGetLastError());
+}
+
+/// Warps per block of the capsule contact kernel (one listed particle per warp, each warp's
+/// scratch in shared memory below the 48 KB of static shared memory), and its most blocks.
+constexpr int kCapsuleWarpsPerBlock = 2;
+constexpr int kCapsuleContactBlockSize = 32 * kCapsuleWarpsPerBlock;
+constexpr std::uint32_t kCapsuleContactMaxBlocks = 512;
+static_assert(kCapsuleWarpsPerBlock * sizeof(CapsuleScratch) <= 48 * 1024,
+              "capsule contact kernel: scratch above the static shared memory");
+
+/// Pass 1 of the capsule chain walls (capsule_body.hpp), one thread per particle: clears the
+/// particle's slots and lists it when its centre lies in a grown chain box.
+template <typename Real>
+__global__ void __launch_bounds__(kBlockSize) capsule_scan_kernel(const KernelArguments<Real> a) {
+  DeviceControl* control = a.control;
+  if (block_halted(control)) return;
+  const std::uint32_t k = blockIdx.x * kBlockSize + threadIdx.x;
+  bool near = false;
+  if (k < a.constants.particle_count) {
+    near = scan_capsule_particle(a, control->state_parity, control->list_parity,
+                                 control->capsule_parity, k);
+  }
+  const std::uint32_t mask = __ballot_sync(0xffffffffu, near ? 1 : 0);
+  if (mask == 0u) return;
+  const std::uint32_t lane = threadIdx.x & 31u;
+  std::uint32_t* list = a.constants.capsules.near;
+  std::uint32_t first = 0;
+  if (lane == 0u) first = atomicAdd(list, static_cast<std::uint32_t>(__popc(mask)));
+  first = __shfl_sync(0xffffffffu, first, 0);
+  if (near) list[1u + first + static_cast<std::uint32_t>(__popc(mask & ((1u << lane) - 1u)))] = k;
+}
+
+/// Pass 2, one warp per listed particle: its capsule contacts (capsule_body.hpp). Runs after the
+/// mesh kernels and before the bond kernel of every force evaluation; dt = 0 at the set-up
+/// evaluation. The last block flips the pools (the capsule pools, and the mesh pools whose flip
+/// the mesh kernel deferred) and empties the list.
+template <typename Real>
+__global__ void __launch_bounds__(kCapsuleContactBlockSize)
+    capsule_kernel(const KernelArguments<Real> a, double dt) {
+  __shared__ alignas(16) unsigned char scratch[kCapsuleWarpsPerBlock][sizeof(CapsuleScratch)];
+  DeviceControl* control = a.control;
+  const bool halted = block_halted(control);
+  if (!halted) {
+    const std::uint32_t warp = threadIdx.x >> 5;
+    WarpMeshTeam team;
+    team.lane = static_cast<int>(threadIdx.x & 31u);
+    CapsuleScratch& s = *reinterpret_cast<CapsuleScratch*>(scratch[warp]);
+    const std::uint32_t* near = a.constants.capsules.near;
+    const std::uint32_t listed = near[0];
+    const std::uint32_t parity = control->state_parity;
+    const std::uint32_t list_parity = control->list_parity;
+    const std::uint32_t capsule_parity = control->capsule_parity;
+    const std::uint32_t warps = gridDim.x * kCapsuleWarpsPerBlock;
+    const auto take = [control, capsule_parity](int which, std::uint32_t amount) {
+      return atomicAdd(which == 0 ? &control->capsule_used[1u - capsule_parity]
+                                  : &control->capsule_contributions,
+                       amount);
+    };
+    for (std::uint32_t item = blockIdx.x * kCapsuleWarpsPerBlock + warp; item < listed;
+         item += warps) {
+      CapsuleThreadTerms t;
+      evaluate_capsule_particle_team(a, parity, list_parity, capsule_parity, dt, near[1u + item],
+                                     t, take, team, s);
+      if (t.candidates_overflow) raise_halt(control, kHaltCapsuleCandidates);
+      if (t.alarm != ~0ull) {
+        atomicMin(&control->capsule_alarm, t.alarm);
+        const auto identity = static_cast<std::int32_t>((t.alarm >> 16) & 0x7fffffffull);
+        atomicMin(&control->blow_up_key, blow_up_key(control->step, kBlowUpMesh, identity));
+        raise_halt(control, kHaltBlowUp);
+      }
+      if (t.pool_overflow) {  // wins over the other halts: the evaluation is redone after growing
+        atomicMax(&control->capsule_needed, t.needed);
+        atomicExch(&control->halt_reason, static_cast<std::uint32_t>(kHaltCapsulePoolOverflow));
+      }
+    }
+  }
+  if (last_block_done(control) && threadIdx.x == 0) {
+    finish_capsule_evaluation(*control, a.constants.meshes.count != 0);
+    a.constants.capsules.near[0] = 0u;
+  }
+}
+
+/// Blocks of the capsule contact kernel: enough warps for a list of every particle up to the cap.
+inline std::uint32_t capsule_contact_blocks(const RunConstants& c) {
+  const std::uint32_t blocks = (c.particle_count + kCapsuleWarpsPerBlock - 1u) /
+                               static_cast<std::uint32_t>(kCapsuleWarpsPerBlock);
+  return blocks < 1u ? 1u : (blocks > kCapsuleContactMaxBlocks ? kCapsuleContactMaxBlocks : blocks);
+}
+
+template <typename Real>
+void launch_capsules_impl(const KernelArguments<Real>& a, double dt, cudaStream_t stream) {
+  capsule_scan_kernel<Real><<<a.constants.block_count, kBlockSize, 0, stream>>>(a);
+  TD_CUDA(cudaGetLastError());
+  capsule_kernel<Real>
+      <<<capsule_contact_blocks(a.constants), kCapsuleContactBlockSize, 0, stream>>>(a, dt);
   TD_CUDA(cudaGetLastError());
 }
 

@@ -35,4 +35,14 @@ void launch_meshes<double>(const KernelArguments<double>& a, double dt, cudaStre
   launch_meshes_impl<double>(a, dt, stream);
 }
 
+template <>
+const void* capsule_kernel_function<double>() {
+  return reinterpret_cast<const void*>(&capsule_kernel<double>);
+}
+
+template <>
+void launch_capsules<double>(const KernelArguments<double>& a, double dt, cudaStream_t stream) {
+  launch_capsules_impl<double>(a, dt, stream);
+}
+
 }  // namespace touchdown::cuda_dem

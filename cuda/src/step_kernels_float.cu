@@ -36,4 +36,14 @@ void launch_meshes<float>(const KernelArguments<float>& a, double dt, cudaStream
   launch_meshes_impl<float>(a, dt, stream);
 }
 
+template <>
+const void* capsule_kernel_function<float>() {
+  return reinterpret_cast<const void*>(&capsule_kernel<float>);
+}
+
+template <>
+void launch_capsules<float>(const KernelArguments<float>& a, double dt, cudaStream_t stream) {
+  launch_capsules_impl<float>(a, dt, stream);
+}
+
 }  // namespace touchdown::cuda_dem

@@ -25,6 +25,9 @@ struct CudaTuning {
   /// Sphere-mesh contacts the mesh pools hold to start with (grown automatically when an
   /// evaluation needs more); 0: automatic (16 per triangle, at least 4096).
   int mesh_contact_capacity = 0;
+  /// Sphere-capsule contacts the capsule pools hold to start with (grown automatically when an
+  /// evaluation needs more); 0: automatic (32 per element, at least 4096).
+  int capsule_contact_capacity = 0;
 };
 
 /// The CUDA backend with explicit tuning. Throws BackendUnavailableError like make_cuda_backend.
