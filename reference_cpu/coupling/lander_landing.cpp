@@ -33,18 +33,27 @@ double plane_work(const CoupledEnergy& e) {
 /// (flexible structures, single rate) for the flexible one.
 CoupledSimulation make_simulation(const Scene& soil, const lander::LanderModel& lander, int material,
                                   BackendKind kind, const BackendOptions& options,
-                                  std::vector<LanderPart>& parts, std::vector<int>& legs) {
+                                  std::vector<LanderPart>& parts, std::vector<int>& legs,
+                                  std::vector<int>& capsule_legs) {
+  // The struts' capsules (lander.strut_contacts): rigid on their bodies below the flexible level.
+  const bool struts = lander.description.strut_contacts;
   if (lander.description.fidelity != lander::LanderFidelity::flexible &&
-      lander.description.multi_rate_steps == 1) {
+      lander.description.multi_rate_steps == 1 && !struts) {
     return CoupledSimulation(soil, lander.multibody, footpads(lander, material), kind, options);
   }
   CouplingOptions coupling;
   coupling.multi_rate_steps = lander.description.multi_rate_steps;
   if (lander.description.fidelity != lander::LanderFidelity::flexible) {
+    if (struts) {
+      coupling.capsules = lander.capsules;
+      for (BodyCapsuleChain& c : coupling.capsules) c.material = material;
+      capsule_legs = lander.capsule_legs;
+    }
     return CoupledSimulation(soil, lander.multibody, footpads(lander, material), {}, coupling,
                              kind, options);
   }
   LanderStructures all = lander_structures(lander);
+  if (struts) coupling.capsules = lander_structure_capsules(lander, all, material, capsule_legs);
   std::vector<FlexibleStructureDescription> in_loop;
   for (std::size_t s = 0; s < all.structures.size(); ++s) {
     in_loop.push_back(std::move(all.structures[s]));
@@ -72,7 +81,7 @@ LanderLanding::LanderLanding(const Scene& soil, const lander::LanderModel& lande
                              int footpad_material, BackendKind kind, const BackendOptions& options)
     : lander_(lander),
       simulation_(make_simulation(soil, lander, footpad_material, kind, options, structure_parts_,
-                                  structure_legs_)) {
+                                  structure_legs_, capsule_legs_)) {
   const double g = norm(soil.gravity);
   up_ = g > 0.0 ? (-1.0 / g) * soil.gravity : Vec3{0.0, 0.0, 1.0};
   soil_surface_ = -std::numeric_limits<double>::infinity();
@@ -156,6 +165,12 @@ void LanderLanding::sample() {
     }
     s.footpad_penetration[k] = std::max(0.0, soil_surface_ - lowest);
   }
+  for (std::size_t c = 0; c < simulation_.capsule_count(); ++c) {
+    const auto leg = static_cast<std::size_t>(capsule_legs_[c]);
+    s.strut_force[leg] += simulation_.capsule_load(c).force;
+    s.total_strut_force += simulation_.capsule_load(c).force;
+    s.strut_contacts += simulation_.capsule_contact_count(c);
+  }
   s.cabin_velocity = bodies.body_state(0).velocity;
   s.centre_of_mass_height = centre_of_mass_height();
   if (summary_.first_contact_time < 0.0 && norm(s.total_force) > 0.0) {
@@ -191,6 +206,8 @@ void LanderLanding::sample() {
     summary_.ledger = s.energies;
   }
   summary_.max_impact_depth = std::max(summary_.max_impact_depth, s.impact_depth);
+  summary_.peak_total_strut_force = std::max(summary_.peak_total_strut_force, norm(s.total_strut_force));
+  summary_.max_strut_contacts = std::max(summary_.max_strut_contacts, s.strut_contacts);
   summary_.max_closure_error = std::max(summary_.max_closure_error, std::fabs(s.closure_error));
   last_ = s;
 }

@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include <Eigen/Geometry>
 #include <fmt/format.h>
 
 #include "touchdown/errors.hpp"
@@ -238,6 +239,54 @@ std::vector<FlexibleStructureDescription> footpad_structures(const lander::Lande
       if (rim[v]) d.attached_nodes.push_back(d.vertex_nodes[v]);
     }
     out.push_back(std::move(d));
+  }
+  return out;
+}
+
+std::vector<BodyCapsuleChain> lander_structure_capsules(const lander::LanderModel& model,
+                                                        const LanderStructures& structures,
+                                                        int material, std::vector<int>& legs) {
+  std::vector<BodyCapsuleChain> out;
+  for (std::size_t s = 0; s < structures.structures.size(); ++s) {
+    const FlexibleStructureDescription& d = structures.structures[s];
+    const fem::FemModel& m = d.model;
+    if (m.beams.empty()) continue;
+    const mbd::RigidBody& body = model.multibody.bodies[static_cast<std::size_t>(d.body)];
+    const Eigen::Matrix3d rt =
+        Eigen::Quaterniond(body.orientation.w, body.orientation.x, body.orientation.y,
+                           body.orientation.z)
+            .normalized()
+            .toRotationMatrix()
+            .transpose();
+    const Eigen::Vector3d centre(body.position.x, body.position.y, body.position.z);
+    const auto body_node = [&](fem::Index n) {
+      const Eigen::Vector3d x = rt * (m.nodes[static_cast<std::size_t>(n)] - centre);
+      return Vec3{x.x(), x.y(), x.z()};
+    };
+    BodyCapsuleChain chain;
+    const auto finish = [&]() {
+      if (chain.structure_beams.empty()) return;
+      chain.name = fmt::format("{} strut {}", d.name, out.size());
+      out.push_back(chain);
+      legs.push_back(structures.legs[s]);
+      chain = BodyCapsuleChain{};
+    };
+    for (std::size_t e = 0; e < m.beams.size(); ++e) {
+      const fem::BeamElement& b = m.beams[e];
+      if (chain.structure_beams.empty() || chain.structure_nodes.back() != b.nodes[0]) {
+        finish();
+        chain.body = d.body;
+        chain.material = material;
+        chain.structure = static_cast<int>(s);
+        chain.structure_nodes.push_back(b.nodes[0]);
+        chain.body_nodes.push_back(body_node(b.nodes[0]));
+      }
+      chain.structure_nodes.push_back(b.nodes[1]);
+      chain.body_nodes.push_back(body_node(b.nodes[1]));
+      chain.structure_beams.push_back(static_cast<fem::Index>(e));
+      chain.radii.push_back(m.beam_sections[static_cast<std::size_t>(b.section)].section.outer_fibre_y);
+    }
+    finish();
   }
   return out;
 }

@@ -383,6 +383,25 @@ LanderModel build_lander_model(const LanderDescription& d) {
     mesh.triangles = dish.triangles;
     ids.footpad_mesh = static_cast<int>(model.meshes.size());
     model.meshes.push_back(mesh);
+    if (d.strut_contacts) {
+      // The struts as capsules of their tubes' outer radii, in their bodies' frames.
+      const auto chain = [&](const std::string& part, int body, Vec3 a, Vec3 b, const TubeSection& t) {
+        coupling::BodyCapsuleChain c;
+        c.name = fmt::format("leg {} {}", k, part);
+        c.body = body;
+        const Vec3 centre = from_eigen(bodies[static_cast<std::size_t>(body)].centre);
+        c.body_nodes = {a - centre, b - centre};
+        c.radii = {0.5 * t.outer_diameter};
+        model.capsules.push_back(c);
+        model.capsule_legs.push_back(k);
+      };
+      const bool one_body = d.fidelity == LanderFidelity::rigid;
+      const int upper = one_body ? 0 : ids.upper_body, lower = one_body ? 0 : ids.lower_body;
+      chain("upper cylinder", upper, g.hinge, g.upper_end, d.primary_outer);
+      chain("lower cylinder", lower, g.lower_start, g.ankle, d.primary_inner);
+      chain("secondary strut -", upper, g.corners[0], g.attachment, d.secondary);
+      chain("secondary strut +", upper, g.corners[1], g.attachment, d.secondary);
+    }
   }
 
   // --- Finite-element structure (flexible level) ------------------------------------------

@@ -80,3 +80,9 @@ if(TARGET touchdown_coupling AND TARGET touchdown_regolith)
                         touchdown_regolith touchdown_warnings)
   target_include_directories(coupling_multi_rate_landing_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 endif()
+if(TARGET touchdown_coupling AND TARGET touchdown_regolith)
+  # Struts touching the soil: capsule chains on bodies and on beams (docs/verification/coupling.md).
+  touchdown_add_test(NAME coupling_strut_contact_test SOURCES strut_contact_test.cpp
+                     LIBS touchdown_coupling touchdown_regolith)
+  target_include_directories(coupling_strut_contact_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+endif()

@@ -75,6 +75,11 @@ struct LandingSample {
   /// Depth of each footpad's lowest point below the undisturbed soil surface (the highest particle
   /// top at t = 0, along the scene's z: the bed normal), m; 0 above it.
   std::array<double, 4> footpad_penetration{};
+  /// Soil force on each leg's struts (capsules, lander.strut_contacts), N; not in leg_force or
+  /// total_force (the footpads'), and the struts' contact count.
+  std::array<Vec3, 4> strut_force{};
+  Vec3 total_strut_force;
+  std::size_t strut_contacts = 0;
   std::array<double, 4> buffer_stroke{};    ///< m (0 for the rigid lander)
   std::array<double, 4> buffer_absorbed{};  ///< honeycomb crush work, J
   double closure_error = 0.0;          ///< of the coupled energy balance (relative)
@@ -99,6 +104,8 @@ struct LandingSummary {
   double peak_total_force_time = 0.0;      ///< s
   double first_contact_time = -1.0;        ///< s (-1: no contact yet)
   double max_impact_depth = 0.0;           ///< m
+  double peak_total_strut_force = 0.0;     ///< largest |total_strut_force|, N
+  std::size_t max_strut_contacts = 0;      ///< most strut contacts at one sample
   std::array<double, 4> max_footpad_penetration{};  ///< m
   std::array<double, 4> max_buffer_stroke{};
   double max_closure_error = 0.0;
@@ -164,6 +171,7 @@ class LanderLanding {
   lander::LanderModel lander_;
   std::vector<LanderPart> structure_parts_;  // per structure (set before simulation_)
   std::vector<int> structure_legs_;
+  std::vector<int> capsule_legs_;  // leg of each capsule chain (set before simulation_)
   CoupledSimulation simulation_;
   LandingSample last_;
   LandingSummary summary_;

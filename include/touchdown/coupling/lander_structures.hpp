@@ -74,4 +74,14 @@ struct LanderStructures {
 /// the model is not of the flexible level.
 LanderStructures lander_structures(const lander::LanderModel& model);
 
+/// The struts of the flexible level as the soil sees them: for every beam structure of
+/// `structures` (the upper legs and the lower cylinders), one capsule chain per run of
+/// consecutive beams (beam i + 1 starting where beam i ends: the upper cylinder, each secondary
+/// strut, the lower cylinder) that follows the structure's nodes (BodyCapsuleChain::structure =
+/// its index), with each element's outer radius (the tube section's outer fibre) and the given
+/// soil material; body nodes in the body's initial frame. `legs` receives each chain's leg.
+std::vector<BodyCapsuleChain> lander_structure_capsules(const lander::LanderModel& model,
+                                                        const LanderStructures& structures,
+                                                        int material, std::vector<int>& legs);
+
 }  // namespace touchdown::coupling

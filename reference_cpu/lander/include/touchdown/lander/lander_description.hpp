@@ -110,6 +110,11 @@ struct LanderDescription {
   /// the flexible structures step once per this many DEM steps, the meshes following cubic
   /// Hermite paths in between (docs/theory/coupling.md, section 7); 1 = the paper's single rate.
   int multi_rate_steps = 1;
+  /// The struts touch the soil (docs/theory/lander.md, "Struts as capsules"): the upper and lower
+  /// cylinders and the secondary struts as capsule chains of their tubes' outer radii, carried by
+  /// their bodies (following the beams at the flexible level). Default on; false: only the
+  /// footpads touch the soil (the results before the struts had contacts).
+  bool strut_contacts = true;
 
   // Initial state: the design frame is rotated by `attitude` about the centre of mass, then moved
   // so that the lowest footpad point is `clearance` above z = 0 and the centre of mass is at

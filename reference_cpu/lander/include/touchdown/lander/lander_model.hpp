@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "touchdown/core/vec3.hpp"
+#include "touchdown/coupling/body_capsule.hpp"
 #include "touchdown/coupling/body_mesh.hpp"
 #include "touchdown/fem/fem_model.hpp"
 #include "touchdown/lander/lander_description.hpp"
@@ -64,6 +65,16 @@ struct LanderModel {
   LanderDescription description;
   mbd::MultibodyDescription multibody;  ///< gravity left zero: the scene sets it
   std::vector<BodyMesh> meshes;         ///< the four footpad dishes
+  /// The struts as rigid capsules on their bodies (empty when description.strut_contacts is
+  /// false): per leg, the upper cylinder (hinge to its lower end, primary_outer radius), the lower
+  /// cylinder (its upper end to the footpad joint, primary_inner radius) and the two secondary
+  /// struts (cabin corner to the attachment, secondary radius), one segment each; the rigid
+  /// level puts them all on its one body, the multibody levels the cylinders on their bodies and
+  /// the secondary struts on the upper cylinder (which carries them at the flexible level too).
+  /// Material -1: the coupled scene sets it. The flexible level's landing replaces them by chains
+  /// that follow the beams (coupling::lander_structure_capsules).
+  std::vector<coupling::BodyCapsuleChain> capsules;
+  std::vector<int> capsule_legs;  ///< leg of each capsule chain
   std::array<LegIndices, 4> legs;
   MassBudget mass;
   Vec3 centre_of_mass;         ///< world, initial configuration, m
