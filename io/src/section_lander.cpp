@@ -194,6 +194,10 @@ void parse_lander(const std::optional<Value>& section, SceneBuilder& builder) {
   if (const auto v = m.optional("multi_rate_steps")) {
     d.multi_rate_steps = static_cast<int>(v->as_int(1, 1000));
   }
+  if (const auto v = m.optional("strut_contacts")) {
+    // The struts as capsules touching the soil (default on); false: the footpads alone.
+    d.strut_contacts = v->as_bool();
+  }
   const Value footpad_value = m.required("footpad_material");
   out->footpad_material = builder.material(footpad_value);
   MaterialPairOverride contact;

@@ -130,6 +130,15 @@ TEST(LanderSection, MistakesNameTheKey) {
                "position:", "lander.position", "outside the bed");
 }
 
+TEST(LanderSection, StrutContactsAreOnByDefaultAndCanBeSwitchedOff) {
+  const std::string t = lander_scene_text();
+  EXPECT_TRUE(load(t).lander->description.strut_contacts);
+  EXPECT_FALSE(load(edit(t, "  clearance: 0.001\n", "  clearance: 0.001\n  strut_contacts: false\n"))
+                   .lander->description.strut_contacts);
+  expect_error(edit(t, "  clearance: 0.001\n", "  clearance: 0.001\n  strut_contacts: maybe\n"),
+               "strut_contacts", "lander.strut_contacts", "");
+}
+
 TEST(LanderSection, SlopeNeedsVerticalGravityAndOnePairDefinition) {
   const std::string t = lander_scene_text();
   const std::string sloped =
