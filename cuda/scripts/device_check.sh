@@ -10,7 +10,7 @@
 #   bench     the standard dense-bed benchmark (double, mixed; no rebuild, rebuild every 10)
 #   sweep     the benchmark with the scaling sweep 1e4 .. 1e7 spheres and the stream path
 #   memcheck  compute-sanitizer memcheck on a small selection of the GPU tests
-#   memcheck2 memcheck (and racecheck) of the bond, absorbing and mesh kernels
+#   memcheck2 memcheck (and racecheck) of the bond, absorbing, mesh and capsule kernels
 #   racecheck compute-sanitizer racecheck and synccheck on a small selection
 #   meshbench the cost of the mesh-wall exchange per coupled step (4 footpads x 600 triangles)
 #   variants  the benchmark of builds with other block sizes / register caps (standard bed only)
@@ -36,7 +36,7 @@ configure() {  # configure <dir> [extra cmake args]
     -DCMAKE_CUDA_ARCHITECTURES=90 -DTOUCHDOWN_WARNINGS_AS_ERRORS=ON "$@" >"$OUT/configure_$(basename "$dir").log" 2>&1
 }
 
-TESTS="backend_regolith_gpu_test backend_bond_restart_gpu_test backend_mesh_gpu_test backend_coupled_gpu_test backend_equivalence_gpu_test backend_special_cases_gpu_test backend_impact_gpu_test"
+TESTS="backend_regolith_gpu_test backend_bond_restart_gpu_test backend_mesh_gpu_test backend_capsule_gpu_test backend_coupled_gpu_test backend_equivalence_gpu_test backend_special_cases_gpu_test backend_impact_gpu_test"
 if has build; then
   log "configure and build"
   configure $BUILD -DTOUCHDOWN_CUDA_BLOCK_SIZE=128 -DTOUCHDOWN_CUDA_STEP_MIN_BLOCKS=3 \
@@ -125,6 +125,15 @@ if has memcheck2; then
     "$T/backend_mesh_gpu_test" --gtest_filter="*OneCoupledStep*device_double" \
     >"$OUT/racecheck_mesh.log" 2>&1
   echo "racecheck mesh: rc=$? $(grep -E 'RACECHECK SUMMARY|ERROR SUMMARY' "$OUT/racecheck_mesh.log" | tr '\n' ' ')" | tee -a "$OUT/summary.txt"
+  timeout 300 compute-sanitizer --tool memcheck --error-exitcode 9 \
+    "$T/backend_capsule_gpu_test" \
+    --gtest_filter="*OneCoupledStep*device_double:*PoolsGrow*device_double:*Alarms*device_double" \
+    >"$OUT/memcheck_capsule.log" 2>&1
+  echo "memcheck capsule: rc=$? $(grep -E 'ERROR SUMMARY' "$OUT/memcheck_capsule.log")" | tee -a "$OUT/summary.txt"
+  timeout 240 compute-sanitizer --tool racecheck --error-exitcode 9 \
+    "$T/backend_capsule_gpu_test" --gtest_filter="*OneCoupledStep*device_double" \
+    >"$OUT/racecheck_capsule.log" 2>&1
+  echo "racecheck capsule: rc=$? $(grep -E 'RACECHECK SUMMARY|ERROR SUMMARY' "$OUT/racecheck_capsule.log" | tr '\n' ' ')" | tee -a "$OUT/summary.txt"
 fi
 if has racecheck; then
   log "racecheck"

@@ -120,6 +120,8 @@ class Engine final : public EngineBase {
   void grow_capsule_pools(DeviceControl& control);
   /// Grows whichever pool overflowed; false when the halt is not a pool overflow.
   bool grow_overflowed_pool(DeviceControl& control);
+  /// The largest S_n / m of the wall contacts (meshes, capsules) of the evaluation that halted.
+  double halted_wall_frequency_squared(const DeviceControl& control) const;
   /// The capsule alarm's message (the reference's wording; at the start, that of its
   /// InvalidSceneError).
   std::string capsule_alarm_message(const DeviceControl& control, std::int64_t& particle,
@@ -969,6 +971,26 @@ std::vector<CapsuleContactForce> Engine<Real>::capsule_contacts() const {
 }
 
 template <typename Real>
+double Engine<Real>::halted_wall_frequency_squared(const DeviceControl& control) const {
+  double largest = 0.0;
+  if (!meshes_.empty()) {
+    const std::uint32_t count = std::min(control.mesh_contributions, constants_.meshes.capacity);
+    std::vector<MeshContribution> sums(count);
+    executor_->download(sums.data(), constants_.meshes.contribution, count * sizeof(MeshContribution));
+    for (const MeshContribution& m : sums) largest = std::max(largest, m.max_frequency_squared);
+  }
+  if (!chains_.empty()) {
+    const std::uint32_t count =
+        std::min(control.capsule_contributions, constants_.capsules.capacity);
+    std::vector<CapsuleContribution> sums(count);
+    executor_->download(sums.data(), constants_.capsules.contribution,
+                        count * sizeof(CapsuleContribution));
+    for (const CapsuleContribution& c : sums) largest = std::max(largest, c.max_frequency_squared);
+  }
+  return std::isfinite(largest) ? largest : 0.0;
+}
+
+template <typename Real>
 std::string Engine<Real>::capsule_alarm_message(const DeviceControl& control,
                                                 std::int64_t& particle, bool at_start) const {
   const unsigned long long alarm = control.capsule_alarm;
@@ -1333,8 +1355,13 @@ void Engine<Real>::throw_blow_up(const DeviceControl& control, bool at_start) {
   d.time = static_cast<double>(step) * constants_.time_step;
   d.time_step = constants_.time_step;
   d.rayleigh_time_step = rayleigh_time_step_;
-  const double frequency_squared =
+  double frequency_squared =
       std::max(reduced()[kMaxFrequencySquared], bond_totals()[kBondMaxFrequency]);
+  if (kind == kBlowUpMesh) {
+    // The reference counts the stiffest wall contact of the evaluation that raised the alarm;
+    // the gather that would have added it did not run: take it from that evaluation's sums.
+    frequency_squared = std::max(frequency_squared, halted_wall_frequency_squared(control));
+  }
   d.contact_time_step = frequency_squared > 0.0 && std::isfinite(frequency_squared)
                             ? 2.0 / std::sqrt(frequency_squared)
                             : std::numeric_limits<double>::infinity();

@@ -413,6 +413,77 @@ TEST_P(CapsuleEquivalence, BadCapsuleInputIsRejectedByName) {
   EXPECT_NE(scene_message(bad, false).find("node_angular_velocities"), std::string::npos);
 }
 
+TEST_P(CapsuleEquivalence, CapsuleAlarmsStopTheRunLikeTheReference) {
+  const bool exact = GetParam().precision == Precision::double_precision;
+  BackendOptions serial;
+  serial.threads = 1;
+  const auto start_message = [&](const Scene& scene, bool on_reference) -> std::string {
+    try {
+      std::unique_ptr<Backend> backend =
+          on_reference ? make_cpu_dem_backend(scene, serial) : make_target(GetParam(), scene);
+    } catch (const InvalidSceneError& e) {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  // At the start: an overlap of 30 % of the radius (the safety fraction is 25 %).
+  Walls deep = make_fixed_strut();
+  deep.scene.particles.position[0].z = 1.7e-3;
+  const std::string deep_message = start_message(deep.scene, false);
+  EXPECT_EQ(deep_message, start_message(deep.scene, true));
+  EXPECT_NE(deep_message.find("at the start: particle 0 overlaps capsules[0] (\"fixed strut\")"),
+            std::string::npos)
+      << deep_message;
+  // At the start: a strut of 0.05 mm elements, more than 16 of them under one sphere (10 %
+  // overlap: the sphere reaches 0.87 mm along the axis either way).
+  Walls fine = make_fixed_strut();
+  fine.scene.particles.position[0].z = 1.8e-3;
+  CapsuleChain& strut = fine.scene.capsules[0];
+  strut.nodes.clear();
+  strut.segments.clear();
+  strut.radii.clear();
+  for (int v = 0; v <= 60; ++v) strut.nodes.push_back({-1.5e-3 + 0.05e-3 * v, 0.0, 0.0});
+  for (int e = 0; e < 60; ++e) {
+    strut.segments.push_back({e, e + 1});
+    strut.radii.push_back(1.0e-3);
+  }
+  const std::string fine_message = start_message(fine.scene, false);
+  EXPECT_EQ(fine_message, start_message(fine.scene, true));
+  EXPECT_NE(fine_message.find("touches more than 16 elements of capsules[0]"), std::string::npos)
+      << fine_message;
+  // In the run: the strut jumps 0.35 mm up into the spheres (overlaps about 35 % of the radius).
+  start(make_fixed_strut());
+  coupled_steps(10);
+  std::vector<Vec3> raised = walls_.scene.capsules[0].nodes;
+  for (Vec3& x : raised) x.z += 0.35e-3;
+  const std::vector<Vec3> rest(raised.size(), Vec3{});
+  reference_->set_capsule_motion(0, raised, rest, rest);
+  tested_->set_capsule_motion(0, raised, rest, rest);
+  BlowUpDiagnosis expected;
+  try {
+    reference_->advance(1);
+    FAIL() << "the reference did not stop";
+  } catch (const SimulationBlowUpError& e) {
+    expected = e.diagnosis();
+  }
+  try {
+    tested_->advance(1);
+    FAIL() << "the backend did not stop";
+  } catch (const SimulationBlowUpError& e) {
+    const BlowUpDiagnosis& d = e.diagnosis();
+    std::printf("  %s\n", e.what());
+    EXPECT_EQ(d.step, expected.step);
+    EXPECT_EQ(d.particle, expected.particle);
+    EXPECT_NE(d.what.find("overlaps capsules[0] (\"fixed strut\").segments["), std::string::npos)
+        << d.what;
+    if (exact) {
+      EXPECT_EQ(d.what, expected.what);
+      EXPECT_DOUBLE_EQ(d.contact_time_step, expected.contact_time_step);
+    }
+  }
+  EXPECT_THROW(tested_->advance(1), Error);  // a stopped run stays stopped
+}
+
 INSTANTIATE_TEST_SUITE_P(Targets, CapsuleEquivalence, testing::ValuesIn(targets_of_this_build()),
                          target_name);
 
