@@ -133,6 +133,39 @@ TEST(StrutContact, RigidStrutLedgerClosesAtSecondOrderInTheTimeStep) {
   EXPECT_LT(closure[1], 1e-4);
 }
 
+TEST(StrutContact, RigidStrutAtMultiRateConservesMomentumAndClosesItsLedger) {
+  // k = 4: the body steps once per 4 DEM steps with the soil's impulse over them, the chain on
+  // the Hermite path between its ends (as the meshes: coupling_multi_rate_test).
+  const Scene scene = strut_bed(flexible_test_bed().time.step);
+  const StrutBody strut = strut_body(flexible_bed_top(scene), 0.002);
+  coupling::CouplingOptions options;
+  options.capsules = {strut.chain};
+  options.multi_rate_steps = 4;
+  BackendOptions serial;
+  serial.threads = 1;
+  coupling::CoupledSimulation sim(scene, strut.bodies, {}, {}, options, BackendKind::cpu, serial);
+  const Vec3 p0 = sim.linear_momentum();
+  double momentum = 0.0, closure = 0.0;
+  std::size_t most = 0;
+  const int long_steps = static_cast<int>(0.06 / scene.time.step) / 4;
+  for (int n = 0; n < long_steps; ++n) {
+    sim.advance(4);
+    momentum = std::max(momentum, norm(sim.linear_momentum() - p0 - sim.external_impulse()));
+    closure = std::max(closure, std::fabs(sim.energy().closure_error()));
+    most = std::max(most, sim.capsule_contact_count(0));
+  }
+  std::printf("k = 4: %d long steps, up to %zu contacts; momentum residual %.2e N s; max closure "
+              "%.2e\n",
+              long_steps, most, momentum, closure);
+  EXPECT_GT(most, 2u);
+  // The long step delivers exactly the soil's impulse: round-off as at k = 1.
+  EXPECT_LT(momentum, 1e-12 * std::max(5.0 * 9.81 * sim.time(), norm(sim.external_impulse())));
+  // The ledger at k = 4: measured 1.4e-4 (k = 1: 3.5e-4, the DEM's own impact error dominates);
+  // 1e-3 bounds it (a capsule path not booked at the given velocities would leave the J-sized
+  // contact work, a closure of order 1e-1).
+  EXPECT_LT(closure, 1e-3);
+}
+
 TEST(StrutContact, InconsistentCapsuleInputIsRejectedByKey) {
   const Scene scene = strut_bed(flexible_test_bed().time.step);
   StrutBody strut = strut_body(flexible_bed_top(scene), 0.01);
@@ -304,8 +337,8 @@ TEST(StrutContact, CantileverUnderASphereDeflectsAsTheStaticBeamUnderTheContactF
   EXPECT_NEAR(a, load_x, 1e-3);  // on the element it was put on, within 1 mm
   // The consistent loads make the nodal displacements of the discretised beam those of the
   // continuum beam for a point load; what is left is the residual oscillation averaged over
-  // 0.1 s: 1 %.
-  EXPECT_NEAR(measured, expected, 1e-2 * expected);
+  // the last 0.1 s (measured 7e-5 relative): 1e-3.
+  EXPECT_NEAR(measured, expected, 1e-3 * expected);
   // The explicit exchange stayed stable over 8000 steps (no blow-up) and the ledger closed.
   EXPECT_LT(loaded.closure, 1e-3);
 }
