@@ -44,6 +44,8 @@ endif()
 if(TOUCHDOWN_HAVE_CUDA AND TARGET touchdown_coupling)
   touchdown_add_test(NAME backend_coupled_gpu_test SOURCES backend_coupled_test.cpp
                      LIBS touchdown_backend_test_support_device touchdown_coupling LABELS gpu)
+  touchdown_add_test(NAME backend_coupled_capsule_gpu_test SOURCES backend_coupled_capsule_test.cpp
+                     LIBS touchdown_backend_test_support_device touchdown_coupling LABELS gpu)
 endif()
 
 # The mixed-precision mode's aggregates over seeds and its energy closure on a long run (prints
