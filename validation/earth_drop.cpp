@@ -58,6 +58,9 @@ struct Options {
   double structure_mass_damping = 0.0;       ///< 1/s
   double structure_stiffness_damping = 0.0;  ///< s
   bool structure_explicit_exchange = false;
+  /// The struts (upper and lower cylinders, secondary struts) touch the soil as capsule chains
+  /// (lander.strut_contacts, default on); off: only the footpads do, the model of the session-3 runs.
+  bool strut_contacts = true;
   // The soil (paper Table 1; nu is our choice, the paper gives none).
   double radius = 0.045;
   double radius_spread = 0.1;  ///< radii uniform in [(1 - s) R, (1 + s) R]
@@ -297,6 +300,7 @@ int run(const Options& o) {
   d.structure_damping.mass_damping = o.structure_mass_damping;
   d.structure_damping.stiffness_damping = o.structure_stiffness_damping;
   d.structure_implicit_exchange = !o.structure_explicit_exchange;
+  d.strut_contacts = o.strut_contacts;
   if (!(o.stage1_stroke > 0.0 && o.stage1_stroke <= 0.200)) {
     throw InvalidSceneError(fmt::format("--stage1-stroke {} must be in (0, 0.2] m", o.stage1_stroke));
   }
@@ -412,12 +416,12 @@ int run(const Options& o) {
   if (!o.csv.empty()) {
     csv.open(o.csv);
     csv << "time,leg0_fz,leg1_fz,leg2_fz,leg3_fz,total_fz,cabin_vz,com_descent,pen0,pen1,pen2,pen3,"
-           "stroke0,stroke1,stroke2,stroke3,buffer_force0,buffer_crush_work,broken_bonds,closure\n";
+           "stroke0,stroke1,stroke2,stroke3,buffer_force0,buffer_crush_work,broken_bonds,closure,strut_fz_total\n";
   }
   std::array<double, 4> contact_height{};
   std::array<bool, 4> touched{};
   std::array<double, 4> max_pen{}, pen{};
-  std::array<double, 4> peak_fz{}, peak_buffer_force{};
+  std::array<double, 4> peak_fz{}, peak_buffer_force{}, peak_strut{};
   double max_descent = 0.0, time_of_max_descent = 0.0, time_of_peak = 0.0, peak_leg = 0.0;
   double rest_time = -1.0;
   double max_overlap_seen = 0.0;  // sampled at the 20 report times
@@ -439,6 +443,7 @@ int run(const Options& o) {
       pen[k] = touched[k] ? contact_height[k] - low : 0.0;
       max_pen[k] = std::max(max_pen[k], pen[k]);
       peak_fz[k] = std::max(peak_fz[k], s.leg_force[k].z);
+      peak_strut[k] = std::max(peak_strut[k], norm(s.strut_force[k]));
       if (norm(s.leg_force[k]) > peak_leg) {
         peak_leg = norm(s.leg_force[k]);
         time_of_peak = s.time;
@@ -462,13 +467,14 @@ int run(const Options& o) {
     if (csv && (n % 4 == 0 || n == steps)) {
       const coupling::CoupledEnergy ce = landing.simulation().energy();
       csv << fmt::format("{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},"
-                         "{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{},{:.3e}\n",
+                         "{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{},{:.3e},{:.6e}\n",
                          s.time, s.leg_force[0].z, s.leg_force[1].z, s.leg_force[2].z, s.leg_force[3].z,
                          s.total_force.z, s.cabin_velocity.z, s.impact_depth, pen[0], pen[1], pen[2],
                          pen[3], s.buffer_stroke[0], s.buffer_stroke[1], s.buffer_stroke[2],
                          s.buffer_stroke[3],
                          buffer_count > 0 ? bodies.buffer_output(model.legs[0].buffer).force : 0.0,
-                         ce.bodies.buffer_crush_work, ce.soil.broken_bonds, s.closure_error);
+                         ce.bodies.buffer_crush_work, ce.soil.broken_bonds, s.closure_error,
+                         s.total_strut_force.z);
     }
     if (n % report == 0) {
       max_overlap_seen = std::max(max_overlap_seen,
@@ -522,6 +528,10 @@ int run(const Options& o) {
                       "peak_leg_fz_kN: [{:.3f}, {:.3f}, {:.3f}, {:.3f}]\npeak_total_force_kN: {:.3f}\n",
                       sum.first_contact_time, 1e-3 * peak_leg, time_of_peak, 1e-3 * peak_fz[0],
                       1e-3 * peak_fz[1], 1e-3 * peak_fz[2], 1e-3 * peak_fz[3], 1e-3 * sum.peak_total_force);
+  text += fmt::format("strut_contacts: {}\npeak_strut_force_kN: [{:.3f}, {:.3f}, {:.3f}, {:.3f}]\n"
+                      "peak_total_strut_force_kN: {:.3f}\nmax_strut_contact_count: {}\n",
+                      o.strut_contacts, 1e-3 * peak_strut[0], 1e-3 * peak_strut[1], 1e-3 * peak_strut[2],
+                      1e-3 * peak_strut[3], 1e-3 * sum.peak_total_strut_force, sum.max_strut_contacts);
   text += fmt::format("peak_buffer_force_kN: [{:.3f}, {:.3f}, {:.3f}, {:.3f}]\n", 1e-3 * peak_buffer_force[0],
                       1e-3 * peak_buffer_force[1], 1e-3 * peak_buffer_force[2], 1e-3 * peak_buffer_force[3]);
   text += fmt::format("max_pad_penetration_mm: [{:.2f}, {:.2f}, {:.2f}, {:.2f}]\nmean_max_pad_penetration_mm: {:.2f}\n"
@@ -557,10 +567,10 @@ int run(const Options& o) {
   text += fmt::format("final_closure: {:.3e}\nmax_closure: {:.3e}\nsteps: {}\nwall_s: {:.1f}\nbed_wall_s: {:.1f}\n",
                       last.closure_error, sum.max_closure_error, steps, seconds, bed_seconds);
   std::printf("%s", text.c_str());
-  std::printf("summary: %s lander: peak single-leg soil force %.1f kN (experiment 80 kN), pad penetration %.1f mm "
+  std::printf("summary: %s lander (struts %s): peak single-leg soil force %.1f kN (experiment 80 kN), pad penetration %.1f mm "
               "(max of the mean %.1f mm; experiment 90 mm), COM descent %.1f mm; closure %.1e (ledger %.1e); "
               "%.1f s wall\n",
-              o.fidelity.c_str(), 1e-3 * peak_leg, 1e3 * max_pen_all, 1e3 * mean_max_pen, 1e3 * max_descent, sum.max_closure_error,
+              o.fidelity.c_str(), o.strut_contacts ? "touch the soil" : "off", 1e-3 * peak_leg, 1e3 * max_pen_all, 1e3 * mean_max_pen, 1e3 * max_descent, sum.max_closure_error,
               max_ledger_closure, seconds);
   if (!o.summary.empty()) {
     std::ofstream out(o.summary);
@@ -582,6 +592,8 @@ int main(int argc, char** argv) {
                  "flexible: Rayleigh mass damping of the FEM structures, 1/s (default 0: the paper gives none)");
   app.add_option("--structure-stiffness-damping", o.structure_stiffness_damping,
                  "flexible: Rayleigh stiffness damping of the FEM structures, s (default 0)");
+  app.add_flag("!--no-strut-contacts", o.strut_contacts,
+               "only the footpads touch the soil (the struts' capsule contacts off: the session-3 model)");
   app.add_flag("--explicit-exchange", o.structure_explicit_exchange,
                "flexible: explicit soil-shell exchange instead of the implicit default");
   app.add_option("--radius", o.radius, "mean sphere radius, m");

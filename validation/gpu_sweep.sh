@@ -4,7 +4,7 @@
 # sensitivity and a second deposition, with the soil on the CUDA backend (touchdown_earth_drop
 # --backend cuda: deposition and landing on the GPU, the lander on the host); first, the session-4
 # rows: the flexible lander, the Eq. 6 paper-size bed, both, their checks and the lunar trend check
-# on its Eq. 6 bed (ONLY='flex|eq6|moon' runs only those).
+# on its Eq. 6 bed (ONLY=s4_ runs only those).
 #
 #   validation/gpu_sweep.sh OUTDIR          (on the device: validation/gpu_sweep.sh "$OUT")
 #
@@ -38,7 +38,9 @@ log "gpu_sweep: $(git rev-parse --short HEAD 2>/dev/null) $(git status --porcela
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv 2>&1 | tee -a "$OUTDIR/sweep.txt"
 
 D=$BUILD/validation/touchdown_earth_drop
-if [[ ! -x $D ]]; then
+# A driver built before the session-4 options (--fidelity flexible, --no-strut-contacts) is stale:
+# rebuild it (incrementally) then too, or when REBUILD=1.
+if [[ ! -x $D || ${REBUILD:-0} == 1 ]] || ! "$D" --help 2>/dev/null | grep -q -- --no-strut-contacts; then
   log "configure and build $BUILD (touchdown_earth_drop only)"
   cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DTOUCHDOWN_ENABLE_CUDA=ON \
     -DTOUCHDOWN_REQUIRE_CUDA=ON -DCMAKE_CUDA_ARCHITECTURES=90 -DTOUCHDOWN_BUILD_TESTS=OFF \
@@ -53,7 +55,7 @@ fi
 # bed's margin and depth and the landing's duration are set per group of rows by `geometry`.
 # BACKEND, MARGIN, DEPTH, EQ6_MARGIN, EQ6_DEPTH, MOON_MARGIN, MOON_DEPTH, DURATION, THREADS and
 # ONLY (a regular expression on the run names) exist to dry-run this script on a CPU (e.g.
-# BACKEND=cpu MARGIN=0.1 DURATION=0.005 ONLY=r60) or to run a subset (ONLY='flex|eq6|moon': the
+# BACKEND=cpu MARGIN=0.1 DURATION=0.005 ONLY=r60) or to run a subset (ONLY=s4_: the
 # session-4 rows); leave the sizes unset on the device. DURATION, when set, overrides every row's.
 COMMON="--backend ${BACKEND:-cuda} --max-overlap 0.75 --level"
 ONLY=${ONLY:-.}
@@ -74,7 +76,7 @@ MATCHED_EB=1.485e8    # bed M = continuum M (65.7 MPa): two steps of E_b x conti
 XI1_NU=-0.5           # k_s = k_n
 MINDLIN_NU=-0.392857  # xi = (2 - nu) / (2 (1 - nu)) = 1.2143 at nu = 0.3
 
-echo "name,reading,radius_m,seed,step_fraction,bond_modulus_Pa,bond_poisson_ratio,rc,wall_s,particles,bonds,steps,peak_leg_force_kN,mean_max_pad_penetration_mm,max_pad_penetration_mm,max_com_descent_mm,max_buffer_stroke_mm,broken_bonds,max_closure,final_cabin_vz,max_particle_overlap_ratio_sampled,fidelity,bed_side_m,bed_depth_m,max_ledger_closure,peak_structure_strain_J" \
+echo "name,reading,radius_m,seed,step_fraction,bond_modulus_Pa,bond_poisson_ratio,rc,wall_s,particles,bonds,steps,peak_leg_force_kN,mean_max_pad_penetration_mm,max_pad_penetration_mm,max_com_descent_mm,max_buffer_stroke_mm,broken_bonds,max_closure,final_cabin_vz,max_particle_overlap_ratio_sampled,fidelity,bed_side_m,bed_depth_m,max_ledger_closure,peak_structure_strain_J,strut_contacts,peak_total_strut_force_kN" \
   >"$OUTDIR/runs.csv"
 value() { grep -E "^$1:" "$2" 2>/dev/null | head -1 | cut -d: -f2- | tr -d ' []' | tr ',' ';'; }
 
@@ -85,7 +87,7 @@ run() {  # run NAME READING RADIUS SEED STEP_FRACTION SETTLE_TOLERANCE [extra dr
   left=$(( BUDGET_S - elapsed ))
   if (( left < MIN_RUN_S )); then
     log "skip $name: $left s of the budget left"
-    echo "$name,$reading,$radius,$seed,$fraction,,,skipped,,,,,,,,,,,,,,,,,," >>"$OUTDIR/runs.csv"
+    echo "$name,$reading,$radius,$seed,$fraction,,,skipped,,,,,,,,,,,,,,,,,,,," >>"$OUTDIR/runs.csv"
     return
   fi
   log "run $name ($reading, R = $radius m, seed $seed, step $fraction; $left s left)"
@@ -97,7 +99,7 @@ run() {  # run NAME READING RADIUS SEED STEP_FRACTION SETTLE_TOLERANCE [extra dr
     --csv "$OUTDIR/$name.csv" --summary "$y" "$@" >"$OUTDIR/$name.log" 2>&1
   rc=$?
   wall=$(awk "BEGIN{printf \"%.1f\", ($(date +%s%N) - $start) / 1e9}")
-  echo "$name,$reading,$radius,$seed,$fraction,$(value bond_modulus_Pa "$y"),$(value bond_poisson_ratio "$y"),$rc,$wall,$(value particles "$y"),$(value bonds "$y"),$(value steps "$y"),$(value peak_leg_force_kN "$y"),$(value mean_max_pad_penetration_mm "$y"),$(value max_pad_penetration_mm "$y"),$(value max_com_descent_mm "$y"),$(value max_buffer_stroke_mm "$y"),$(value broken_bonds "$y"),$(value max_closure "$y"),$(value final_cabin_vz "$y"),$(value max_particle_overlap_ratio_sampled "$y"),$(value fidelity "$y"),$(value bed_side_m "$y"),$(value bed_depth_m "$y"),$(value max_ledger_closure "$y"),$(value peak_structure_strain_J "$y")" \
+  echo "$name,$reading,$radius,$seed,$fraction,$(value bond_modulus_Pa "$y"),$(value bond_poisson_ratio "$y"),$rc,$wall,$(value particles "$y"),$(value bonds "$y"),$(value steps "$y"),$(value peak_leg_force_kN "$y"),$(value mean_max_pad_penetration_mm "$y"),$(value max_pad_penetration_mm "$y"),$(value max_com_descent_mm "$y"),$(value max_buffer_stroke_mm "$y"),$(value broken_bonds "$y"),$(value max_closure "$y"),$(value final_cabin_vz "$y"),$(value max_particle_overlap_ratio_sampled "$y"),$(value fidelity "$y"),$(value bed_side_m "$y"),$(value bed_depth_m "$y"),$(value max_ledger_closure "$y"),$(value peak_structure_strain_J "$y"),$(value strut_contacts "$y"),$(value peak_total_strut_force_kN "$y")" \
     >>"$OUTDIR/runs.csv"
   grep -E "^summary:|^bed:|^blow-up|^error|^invalid|unavailable" "$OUTDIR/$name.log" | tee -a "$OUTDIR/sweep.txt"
   log "$name rc=$rc wall $wall s"
@@ -105,12 +107,15 @@ run() {  # run NAME READING RADIUS SEED STEP_FRACTION SETTLE_TOLERANCE [extra dr
 }
 
 # --- Session 4 rows (docs/validation.md, "Pending GPU rows (session 4)"), first in priority; run
-# only them with ONLY='flex|eq6|moon'. Each comment: what the row tests, then the PREDICTION made
-# before any run (against row r45_primary: 116.0 kN, mean pad penetration 169.7 mm, second stage
-# crushing on every leg with the buffer force at its 90 kN plateau, cabin rebounding at +1.36 m/s).
+# only them with ONLY='s4_'. Each comment: what the row tests, then the PREDICTION made before any
+# GPU run. Since fac407d the struts touch the soil by default (lander.strut_contacts: capsule
+# chains); rows 1-12 below were measured before, footpads only (116.0 kN, mean pad penetration
+# 169.7 mm, second stage crushing on every leg with the buffer force at its 90 kN plateau, cabin
+# rebounding at +1.36 m/s). S0a reproduces that model, S0b is the baseline with struts that S1-S6
+# are compared with (relative changes), all in the same call on the same build.
 # Estimated H100 wall times from the measured rows below (1.0 ms/step at 40 k spheres, 0.8 ms/step
 # at 0.025; GPU deposition 0.6 s for 41 k spheres) and the paper scene (188 k spheres 0.81 ms/step;
-# the 13 FEM structures in parallel +1.9 ms/step, docs/landing.md): ~115 s for the seven, ~230 s
+# the 13 FEM structures in parallel +1.9 ms/step, docs/landing.md): ~120 s for the nine, ~240 s
 # at twice that; with the twelve rows below (46 s measured) inside the 420 s budget.
 #
 # Eq. 6 (paper; docs/validation.md "Domain"): D = alpha sqrt(M H / 1000), H = v^2 / (2 g) = 1.959 m,
@@ -124,44 +129,52 @@ EQ6_MARGIN=${EQ6_MARGIN:-1.940} EQ6_DEPTH=${EQ6_DEPTH:-1.940}
 MOON_MARGIN=${MOON_MARGIN:-1.772} MOON_DEPTH=${MOON_DEPTH:-1.772}  # D for 1000 kg at 4 m/s, g = 1.63
 MOON="--mass 1000 --speed 4 --gravity 1.63"
 geometry "${MARGIN:-0.5}" "${DEPTH:-0.8}" 0.15 ""
+# S0a (~3 s) row 1's model (footpads only) on this build. PREDICTION: row 1 to every printed digit (116.0 kN,
+# 169.7 / 224.4 mm, 2049 broken bonds): the same code path, and the GPU reproduced the CPU bitwise.
+run s4_r45_footpads_only      primary 0.045 1 0.05  1e-5 --no-strut-contacts
+# S0b (~4 s) the struts touch the soil (the default now). PREDICTION against S0a: pad force 0 to -10 %, pad
+# penetration -5 to -15 %, strut soil force 5-20 kN per leg: the footpad joint is 100 mm above the pad bottom
+# and the lower cylinder's capsule 40 mm in radius, so it enters the soil once a pad is ~60 mm deep (row 1:
+# 139-224 mm), and it sits below the buffer, so it takes a share of the load the 90 kN stage caps.
+run s4_r45_struts             primary 0.045 1 0.05  1e-5
 # S1 (~8 s) the paper's structural level (FEM dishes, cabin skin, strut beams on the bodies; no structure
-# damping: the paper gives none) on row 1's bed. PREDICTION: force within +-5 % (110-122 kN, best guess
+# damping: the paper gives none) on row 1's bed. PREDICTION against S0b: force within +-5 % (110-122 kN, best guess
 # -1 %), penetration within +-3 %, second stage still crushing: the structures ride one-way on the bodies
 # (the buffers' load path is the buffered level's); the rim-held 2 mm dish deflects ~0.1 mm as a membrane
 # under 116 kN and ~1-2 mm in local dents under single spheres (shallow-shell point load), against 170 mm;
 # the leg force is capped by the 90 kN stage; on the lunar quick bed this level moved forces by 0.1-1 %;
 # +-5 % is how much a contact-scale peak moves between near-identical trajectories (rows 1 / 5: 2 %).
-run r45_flexible              primary 0.045 1 0.05  1e-5 --fidelity flexible --threads "$THREADS"
+run s4_r45_flexible              primary 0.045 1 0.05  1e-5 --fidelity flexible --threads "$THREADS"
 geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.15 ""
-# S2 (~15 s) the Eq. 6 paper-size bed (above), buffered. PREDICTION: force 110-122 kN (no systematic change:
+# S2 (~15 s) the Eq. 6 paper-size bed (above), buffered. PREDICTION against S0b: force 110-122 kN (no systematic change:
 # the 90 kN stage caps it; depth 0.8 -> 1.2 m gave +0.8 %), penetration 150-185 mm, best guess -5 % (the
 # 1.2 m deep and 1.0 m wide beds gave -8 % / -7 %, within the bed-to-bed scatter): the gap to 80 kN /
 # 90 mm is the bed's elasticity and the second stage, not the domain.
-run r45_eq6                   primary 0.045 1 0.05  1e-5
+run s4_r45_eq6                   primary 0.045 1 0.05  1e-5
 # S3 (~13 s) the flexible lander on the Eq. 6 bed. PREDICTION: S2 within +-5 % in force, +-3 % in penetration (as S1).
-run r45_eq6_flexible          primary 0.045 1 0.05  1e-5 --fidelity flexible --threads "$THREADS"
+run s4_r45_eq6_flexible          primary 0.045 1 0.05  1e-5 --fidelity flexible --threads "$THREADS"
 geometry "${MARGIN:-0.5}" "${DEPTH:-0.8}" 0.15 ""
 # S4 (~14 s) time-step check of the flexible level (shells at the DEM step, implicit exchange). PREDICTION:
-# within 3 % of S1 in force and penetration, as the buffered level (116.0 -> 118.2 kN, 169.7 -> 174.2 mm).
-run r45_flexible_dt025        primary 0.045 1 0.025 1e-5 --fidelity flexible --threads "$THREADS"
+# within 3 % of S1 in penetration and 5 % in force, as the buffered level (116.0 -> 118.2 kN, 169.7 -> 174.2 mm).
+run s4_r45_flexible_dt025        primary 0.045 1 0.025 1e-5 --fidelity flexible --threads "$THREADS"
 geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.15 ""
 # S5 (~20 s) the closest we can read the paper's own set-up: Eq. 6 bed, flexible lander, and the bond acting
 # in parallel with the damped Hertz-Mindlin contact (EDEM's bonding: bond forces "in addition to the Base
 # Contact Model"; PFC's linearpbond alike; chosen from the codes, not from the drop), at the parallel row's
 # 0.025 step. PREDICTION: against S3 force -3 to -8 % (the 0.06 s CPU check: -5 %), penetration -5 to -15 %
 # (the bonded pairs' Hertz stiffness adds in compression), smaller rebound (e = 0.35 damping on bonded
-# pairs); the second stage still crushes, so the force stays above 100 kN: still outside 10 %.
-run r45_eq6_parallel_flexible parallel 0.045 1 0.025 1e-5 --bond-contact-in-parallel --fidelity flexible --threads "$THREADS"
+# pairs); the second stage still crushes, so the force stays above 90 kN: still outside 10 %.
+run s4_r45_eq6_parallel_flexible parallel 0.045 1 0.025 1e-5 --bond-contact-in-parallel --fidelity flexible --threads "$THREADS"
 # S6 (~15 s) bed-to-bed scatter on the Eq. 6 bed (second deposition). PREDICTION: within 5 % of S2 in force
 # and 8 % in penetration (rows 1 and 9 on the 0.8 m bed: 5 % / 4 %).
-run r45_eq6_seed2             primary 0.045 2 0.05  1e-5
+run s4_r45_eq6_seed2             primary 0.045 2 0.05  1e-5
 geometry "$MOON_MARGIN" "$MOON_DEPTH" 0.7 "_moon"
 # S7 (~30 s) the lunar 4-0 trend check (1000 kg, 4 m/s, g = 1.63, 0.7 s; docs/validation.md "Trend check")
 # at the paper's R on its Eq. 6 bed (D = 1.772 m: 8.395 x 8.395 x 1.772 m, ~190 k spheres), buffered, against
 # the paper's ~450 mm COM descent and ~0.6 s landing time. PREDICTION: COM descent 70-110 mm (moon_r60 on
 # 0.8 m: 84 mm), descent over in 0.03-0.05 s, rebound above 1.5 m/s: the trend still not reproduced, since
 # the bed's elasticity comes from the bond law, not from the bed's size.
-run moon_r45_eq6              primary 0.045 1 0.05  1e-5 $MOON
+run s4_moon_r45_eq6              primary 0.045 1 0.05  1e-5 $MOON
 geometry "${MARGIN:-0.5}" "${DEPTH:-0.8}" 0.15 ""
 
 # Priority order. 1: the main run (against the CPU reference's 116.0 kN / 169.7 mm, which had the
