@@ -126,6 +126,31 @@ Walls make_pushed_bed_with_pad() {
   return w;
 }
 
+/// The pushed bed with a second chain crossing the first at its lowest node: a branching junction
+/// (three elements of tube radii 1.0, 0.8 and 1.2 mm meeting at one node, one of them listing it as
+/// its end b) and a separate fourth element (0.9 mm), of the bed's own material, moving with the
+/// first chain. A sphere under the crossing touches both chains (its sum runs over them in order).
+Walls make_two_chains() {
+  Walls w = make_pushed_bed();
+  const Vec3 low = w.scene.capsules[0].nodes[1];  // the V's lowest node
+  CapsuleChain junction;
+  junction.name = "junction";
+  const Vec3 j = low + Vec3{0.0, 0.0, -0.01e-3};  // 10 um below the V's lowest node
+  junction.nodes = {j,
+                    j + Vec3{0.0, 5.0e-3, 0.15e-3},
+                    j + Vec3{0.0, -5.0e-3, 0.12e-3},
+                    j + Vec3{-4.0e-3, 0.3e-3, 0.1e-3},
+                    low + Vec3{4.0e-3, -4.0e-3, -0.01e-3},
+                    low + Vec3{7.0e-3, -6.0e-3, 0.05e-3}};
+  junction.segments = {{0, 1}, {2, 0}, {0, 3}, {4, 5}};
+  junction.radii = {1.0e-3, 0.8e-3, 1.2e-3, 0.9e-3};
+  junction.material = 0;
+  junction.node_velocities.assign(junction.nodes.size(), w.velocity);
+  junction.node_angular_velocities.assign(junction.nodes.size(), w.spin);
+  w.scene.capsules.push_back(junction);
+  return w;
+}
+
 struct Tolerance {
   double state = 1e-12;   ///< double: the reference's operations in its order (bitwise, below)
   double energy = 1e-11;  ///< sums over particles in another order (block sums): a few ulps
@@ -184,7 +209,16 @@ class CapsuleEquivalence : public testing::TestWithParam<Target> {
       if (walls_.moving) move_walls(reference_->time() + walls_.scene.time.step, true);
       reference_->advance(1);
       tested_->advance(1);
-      for (const CapsuleContactForce& c : reference_->capsule_contacts()) {
+      const std::vector<CapsuleContactForce> records = reference_->capsule_contacts();
+      for (std::size_t q = 0; q + 1 < records.size(); ++q) {
+        if (records[q].particle == records[q + 1].particle &&
+            records[q].chain != records[q + 1].chain) {
+          ++on_two_chains_;
+        }
+      }
+      for (const CapsuleContactForce& c : records) {
+        if (c.chain == 1) touched_junction_[c.segment] = true;
+        if (c.chain != 0) continue;
         const bool at_node = (c.segment == 0 && c.axis_parameter == 1.0) ||
                              (c.segment == 1 && c.axis_parameter == 0.0);
         if (at_node) ++node_contacts_;
@@ -301,6 +335,8 @@ class CapsuleEquivalence : public testing::TestWithParam<Target> {
   std::unique_ptr<Backend> tested_;
   int node_contacts_ = 0;
   bool touched_segment_[2] = {false, false};  ///< particle 0 touched element 0 / element 1
+  int on_two_chains_ = 0;  ///< (step, particle) with contacts on two chains, in the reference
+  bool touched_junction_[4] = {false, false, false, false};  ///< elements of chain 1 touched
 };
 
 TEST_P(CapsuleEquivalence, SpheresSlidingOnAFixedBentStrutMatchReference) {
@@ -345,6 +381,21 @@ TEST_P(CapsuleEquivalence, ThreeHundredCoupledStepsOfThePushedBedMatchReference)
   reference_->advance(77);
   tested_->advance(77);
   compare(tolerance_for(GetParam(), 377));
+}
+
+TEST_P(CapsuleEquivalence, TwoCrossingChainsWithABranchingNodeMatchReference) {
+  start(make_two_chains());
+  compare(tolerance_for(GetParam(), 1));
+  coupled_steps(1);
+  compare(tolerance_for(GetParam(), 1));
+  coupled_steps(149);
+  compare(tolerance_for(GetParam(), 150));
+  EXPECT_GT(on_two_chains_, 0) << "no sphere touched both chains at once";
+  int elements = 0;
+  for (bool touched : touched_junction_) elements += touched ? 1 : 0;
+  std::printf("  junction elements touched %d, sphere-steps on two chains %d\n", elements,
+              on_two_chains_);
+  EXPECT_GE(elements, 3) << "the junction's elements were not touched";
 }
 
 TEST_P(CapsuleEquivalence, PoolsGrowWithoutChangingTheResultWithAMeshBesideTheChain) {
