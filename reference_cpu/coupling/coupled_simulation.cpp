@@ -413,6 +413,8 @@ void CoupledSimulation::structure_node_forces(std::size_t s, std::vector<Vec3>& 
 void CoupledSimulation::end_vertex_states() {
   end_positions_.resize(meshes_.size());
   end_velocities_.resize(meshes_.size());
+  end_rigid_positions_.resize(meshes_.size());
+  end_rigid_velocities_.resize(meshes_.size());
   for (std::size_t k = 0; k < meshes_.size(); ++k) {
     const BodyMesh& m = meshes_[k];
     std::vector<Vec3>& x = end_positions_[k];
@@ -421,10 +423,18 @@ void CoupledSimulation::end_vertex_states() {
     v.resize(m.body_vertices.size());
     const int s = structure_of_mesh_[k];
     if (s >= 0) {
-      const std::vector<fem::Index>& nodes = structures_[static_cast<std::size_t>(s)].description().vertex_nodes;
+      const FlexibleStructure& st = structures_[static_cast<std::size_t>(s)];
+      const std::vector<fem::Index>& nodes = st.description().vertex_nodes;
+      const BodyPose p = pose(st.description().body);
+      end_rigid_positions_[k].resize(nodes.size());
+      end_rigid_velocities_[k].resize(nodes.size());
       for (std::size_t i = 0; i < nodes.size(); ++i) {
         x[i] = predicted_nodes_[static_cast<std::size_t>(s)][static_cast<std::size_t>(nodes[i])];
         v[i] = predicted_node_velocities_[static_cast<std::size_t>(s)][static_cast<std::size_t>(nodes[i])];
+        if (multi_rate_ == 1) continue;  // the rigid points are for the multi-rate paths only
+        const Vec3 r = st.rigid_position(p, static_cast<std::size_t>(nodes[i]));
+        end_rigid_positions_[k][i] = r;
+        end_rigid_velocities_[k][i] = p.velocity + cross(p.angular_velocity, r - p.position);
       }
       continue;
     }
@@ -440,6 +450,46 @@ void CoupledSimulation::end_vertex_states() {
 
 void CoupledSimulation::place_meshes_at(int substep) {
   for (std::size_t k = 0; k < meshes_.size(); ++k) {
+    if (multi_rate_ > 1 && structure_of_mesh_[k] >= 0) {
+      // A structure's mesh (docs/theory/coupling.md, section 7): the rigid part along the
+      // Hermite path of the vertices' rigid points, the elastic part linear between the start
+      // and the trial end (the elastic velocity the chord's, (e_1 - e_0)/h, for which the soil's
+      // work over the long step is the structure's own, F_mean . (e_1 - e_0)); at the last DEM
+      // step the trial's velocity, so that the soil's force there, the next step's start load,
+      // is taken at the structure's own velocity (as at k = 1, and as the implicit exchange's
+      // 2/h gamma_n and the restart assume). A Hermite path of the elastic part, with the
+      // trapezoidal rule's velocities of the unresolved modes (they alternate in sign from step
+      // to step), swings the mesh through the soil inside the step, and the soil dissipates
+      // energy that the structure, which feels only the mean force, never gives.
+      const double s = static_cast<double>(substep) / multi_rate_;
+      const double h = dt_ * multi_rate_;
+      const double h00 = (2.0 * s - 3.0) * s * s + 1.0, h10 = ((s - 2.0) * s + 1.0) * s;
+      const double h01 = (3.0 - 2.0 * s) * s * s, h11 = (s - 1.0) * s * s;
+      const double d00 = 6.0 * s * (s - 1.0), d10 = (3.0 * s - 4.0) * s + 1.0;
+      const double d01 = -d00, d11 = (3.0 * s - 2.0) * s;
+      const std::vector<Vec3>& r0 = start_rigid_positions_[k];
+      const std::vector<Vec3>& w0 = start_rigid_velocities_[k];
+      const std::vector<Vec3>& r1 = end_rigid_positions_[k];
+      const std::vector<Vec3>& w1 = end_rigid_velocities_[k];
+      const std::vector<Vec3>& x0 = start_positions_[k];
+      const std::vector<Vec3>& x1 = end_positions_[k];
+      positions_.resize(x0.size());
+      velocities_.resize(x0.size());
+      for (std::size_t i = 0; i < x0.size(); ++i) {
+        const Vec3 e0 = x0[i] - r0[i], e1 = x1[i] - r1[i];
+        positions_[i] = h00 * r0[i] + (h10 * h) * w0[i] + h01 * r1[i] + (h11 * h) * w1[i] +
+                        (1.0 - s) * e0 + s * e1;
+        velocities_[i] = (d00 / h) * r0[i] + d10 * w0[i] + (d01 / h) * r1[i] + d11 * w1[i] +
+                         (1.0 / h) * (e1 - e0);
+      }
+      if (substep == multi_rate_) {
+        positions_ = x1;
+        velocities_ = end_velocities_[k];
+      }
+      soil_->set_mesh_motion(first_mesh_ + k, positions_, velocities_);
+      given_velocities_[k] = velocities_;
+      continue;
+    }
     if (substep == multi_rate_) {
       soil_->set_mesh_motion(first_mesh_ + k, end_positions_[k], end_velocities_[k]);
       given_velocities_[k] = end_velocities_[k];
@@ -562,6 +612,8 @@ void CoupledSimulation::long_step() {
     // The vertices' states at t_N, start of the Hermite paths.
     start_positions_.resize(meshes_.size());
     start_velocities_.resize(meshes_.size());
+    start_rigid_positions_.resize(meshes_.size());
+    start_rigid_velocities_.resize(meshes_.size());
     for (std::size_t m = 0; m < meshes_.size(); ++m) {
       std::vector<Vec3>& x = start_positions_[m];
       std::vector<Vec3>& v = start_velocities_[m];
@@ -570,10 +622,16 @@ void CoupledSimulation::long_step() {
       const int s = structure_of_mesh_[m];
       if (s >= 0) {
         const FlexibleStructure& st = structures_[static_cast<std::size_t>(s)];
+        const BodyPose p = pose(st.description().body);
+        start_rigid_positions_[m].resize(x.size());
+        start_rigid_velocities_[m].resize(x.size());
         for (std::size_t i = 0; i < x.size(); ++i) {
           const auto node = static_cast<std::size_t>(st.description().vertex_nodes[i]);
           x[i] = st.node_positions()[node];
           v[i] = st.node_velocities()[node];
+          const Vec3 r = st.rigid_position(p, node);
+          start_rigid_positions_[m][i] = r;
+          start_rigid_velocities_[m][i] = p.velocity + cross(p.angular_velocity, r - p.position);
         }
         continue;
       }

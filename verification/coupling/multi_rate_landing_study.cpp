@@ -4,7 +4,7 @@
 /// flexible level").
 ///
 ///   coupling_multi_rate_landing_study [k ...] [--duration S] [--mass KG] [--speed M/S]
-///                                     [--explicit] [--history FILE] [--csv FILE]
+///                                     [--buffer N1 N2] [--step-scale F] [--max-overlap F] [--dish SPHERES] [--radius MIN MAX] [--dt S] [--explicit] [--history FILE] [--csv FILE]
 ///
 /// --csv FILE writes one row per k (error and speed-up against the first k given, normally 1).
 
@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "footpad_drop_support.hpp"
 #include "four_patches_support.hpp"
 #include "touchdown/coupling/lander_landing.hpp"
 #include "touchdown/errors.hpp"
@@ -30,6 +31,12 @@ struct Options {
   double mass = 250.0;
   double speed = 1.0;
   bool implicit_exchange = true;
+  double max_overlap = 0.0;  ///< safety.max_overlap_fraction if > 0
+  double step_scale = 1.0;  ///< the DEM step as a multiple of the patches' (0.2 Rayleigh)
+  double crush_force_1 = 1.0e3, crush_force_2 = 2.0e3;  ///< N, the honeycomb's two stages
+  double radius_min = 0.018, radius_max = 0.022;  ///< the dish bed's sphere radii, m
+  double time_step = 0.0;  ///< s, the DEM step if > 0 (else the scene's times step_scale)
+  int dish_spheres = 0;  ///< > 0: one footpad dish on its body over a bed of this many spheres
   std::string history, csv;
 };
 
@@ -49,11 +56,13 @@ Run land(const Options& o, int k) {
   d.total_mass = o.mass;
   d.clearance = patch_top(four_patches()) + 0.005;
   d.velocity = {0.0, 0.0, -o.speed};
-  d.buffer.stages = {{1.0e3, 0.05}, {2.0e3, 0.05}};
+  d.buffer.stages = {{o.crush_force_1, 0.05}, {o.crush_force_2, 0.05}};
   d.multi_rate_steps = k;
   d.structure_implicit_exchange = o.implicit_exchange;
   const lander::LanderModel model = lander::build_lander_model(d);
-  const Scene& soil = four_patches();
+  Scene soil = four_patches();
+  soil.time.step = o.time_step > 0.0 ? o.time_step : soil.time.step * o.step_scale;
+  if (o.max_overlap > 0.0) soil.safety.max_overlap_fraction = o.max_overlap;
   BackendOptions serial;
   serial.threads = 1;
   Run r;
@@ -91,6 +100,60 @@ Run land(const Options& o, int k) {
   return r;
 }
 
+/// One dish of the default flexible lander on its footpad body (mass o.mass) dropped at o.speed
+/// on a settled bed of o.dish_spheres paper-soil spheres (footpad_drop_support.hpp), multi-rate
+/// k; the DEM step --dt (else 1e-4 s times --step-scale).
+Run drop_dish(const Options& o, int k) {
+  FootpadDrop drop = footpad_drop(o.dish_spheres, o.radius_min, o.radius_max, o.mass, o.speed,
+                                  o.time_step > 0.0 ? o.time_step : 1e-4 * o.step_scale);
+  Scene& scene = drop.soil;
+  if (o.max_overlap > 0.0) scene.safety.max_overlap_fraction = o.max_overlap;
+  coupling::CouplingOptions options;
+  options.multi_rate_steps = k;
+  options.implicit_exchange = o.implicit_exchange;
+  BackendOptions serial;
+  serial.threads = 1;
+  coupling::CoupledSimulation sim(scene, drop.bodies, {drop.mesh}, {drop.dish}, options,
+                                  BackendKind::cpu, serial);
+  Run r;
+  r.k = k;
+  const std::int64_t steps = static_cast<std::int64_t>(o.duration / scene.time.step) / 16 * 16;
+  std::FILE* history = o.history.empty() ? nullptr
+                                         : std::fopen((o.history + "_k" + std::to_string(k) + ".csv").c_str(), "w");
+  if (history != nullptr) {
+    std::fprintf(history, "time,force,body_vz,closure,mismatch,soil_dissipated,plate_kinetic,plate_strain,frame_work\n");
+  }
+  const double e0 = sim.energy().total();
+  std::printf("k = %d: dt %.3e s, E0 %.1f J\n", k, scene.time.step, e0);
+  const auto t0 = std::chrono::steady_clock::now();
+  try {
+    for (std::int64_t n = 0; n < steps; n += k) {
+      sim.advance(k);
+      const double f = norm(sim.mesh_load(0).force);
+      r.time.push_back(sim.time());
+      r.total_force.push_back(f);
+      r.cabin_vz.push_back(sim.bodies().body_state(0).velocity.z);
+      r.summary.peak_total_force = std::max(r.summary.peak_total_force, f);
+      r.summary.peak_leg_force[0] = r.summary.peak_total_force;
+      const coupling::CoupledEnergy e = sim.energy();
+      r.summary.max_closure_error = std::max(r.summary.max_closure_error, std::fabs(e.closure_error()));
+      r.end_closure = e.closure_error();
+      if (history != nullptr) {
+        std::fprintf(history, "%.6e,%.6e,%.9e,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e\n", sim.time(), f,
+                     sim.bodies().body_state(0).velocity.z, e.closure_error(),
+                     e.interaction_work_mismatch() / e0, e.soil.dissipated(), e.structure_kinetic,
+                     e.structure_strain, e.structure_frame_work);
+      }
+    }
+  } catch (const SimulationBlowUpError& e) {
+    r.blew_up = true;
+    r.diagnosis = e.what();
+  }
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (history != nullptr) std::fclose(history);
+  return r;
+}
+
 /// Largest difference of `a` (sampled every k_a steps) from the reference (every step of k_ref)
 /// at the reference's samples that fall on a's.
 double largest_difference(const Run& run, const Run& ref, const std::vector<double> Run::*series) {
@@ -118,6 +181,20 @@ int main(int argc, char** argv) {
       o.mass = std::atof(argv[++i]);
     } else if (a == "--speed" && i + 1 < argc) {
       o.speed = std::atof(argv[++i]);
+    } else if (a == "--buffer" && i + 2 < argc) {
+      o.crush_force_1 = std::atof(argv[++i]);
+      o.crush_force_2 = std::atof(argv[++i]);
+    } else if (a == "--step-scale" && i + 1 < argc) {
+      o.step_scale = std::atof(argv[++i]);
+    } else if (a == "--max-overlap" && i + 1 < argc) {
+      o.max_overlap = std::atof(argv[++i]);
+    } else if (a == "--dish" && i + 1 < argc) {
+      o.dish_spheres = std::atoi(argv[++i]);
+    } else if (a == "--radius" && i + 2 < argc) {
+      o.radius_min = std::atof(argv[++i]);
+      o.radius_max = std::atof(argv[++i]);
+    } else if (a == "--dt" && i + 1 < argc) {
+      o.time_step = std::atof(argv[++i]);
     } else if (a == "--explicit") {
       o.implicit_exchange = false;
     } else if (a == "--history" && i + 1 < argc) {
@@ -130,7 +207,7 @@ int main(int argc, char** argv) {
   }
   if (o.ks.empty()) o.ks = {1, 2, 4, 8};
   std::vector<Run> runs;
-  for (int k : o.ks) runs.push_back(land(o, k));
+  for (int k : o.ks) runs.push_back(o.dish_spheres > 0 ? drop_dish(o, k) : land(o, k));
   std::FILE* csv = o.csv.empty() ? nullptr : std::fopen(o.csv.c_str(), "w");
   if (csv != nullptr) {
     std::fprintf(csv, "k,seconds,speed_up,peak_total_force,peak_force_error,max_force_error,"

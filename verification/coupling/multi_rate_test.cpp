@@ -1,7 +1,8 @@
 /// The multi-rate option of the coupled loop (docs/theory/coupling.md section 7): with k = 1 the
 /// general loop reproduces the single-rate loop bitwise; with k > 1 the long step's loads give
 /// exactly the soil's impulse (momentum to round-off), and the error against k = 1 falls like
-/// (k dt)^p with the order p measured.
+/// (k dt)^p with the order p measured; a flexible footpad on the paper bed's heavy spheres keeps
+/// its ledger at k = 4 and 8.
 
 #include <algorithm>
 #include <cmath>
@@ -12,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "flexible_pad_support.hpp"
+#include "footpad_drop_support.hpp"
 
 namespace touchdown::verification {
 namespace {
@@ -122,11 +124,96 @@ TEST(MultiRate, ErrorAgainstTheSingleRateLoopFallsWithTheLongStep) {
     // The error grows with the long step at about second order: the Hermite paths are exact to
     // O(h^4) for the meshes, the long step's loads deliver the soil's impulse exactly, and what
     // remains is the velocity Verlet / trapezoidal split of that impulse, O(h^2) (measured 1.8
-    // rigid, 3.0 flexible over k = 2..8; 1.5 accepted, far from first order).
+    // rigid, 3.8 flexible over k = 2..8 with the elastic part's linear path, 4.4 with the
+    // Hermite path before; 1.5 accepted, far from first order).
     EXPECT_GT(error[1], error[0]);
     EXPECT_GT(error[2], error[1]);
     EXPECT_GT(order, 1.5);
   }
+}
+
+}  // namespace
+}  // namespace touchdown::verification
+
+namespace touchdown::verification {
+namespace {
+
+struct FootpadRun {
+  double max_closure = 0.0;        ///< largest |closure_error()| over the run
+  double soil_dissipated = 0.0;    ///< J at the end
+  double vz = 0.0;                 ///< body velocity at the end, m/s
+  double impulse = 0.0;            ///< soil's impulse on the dish over the run (from vz), N s
+  std::vector<double> force;       ///< soil force on the dish at each multiple of 8 DEM steps, N
+  double plate_kinetic_peak = 0.0; ///< J
+};
+
+FootpadRun drop_footpad(int k) {
+  // The paper bed's sphere size (0.5 kg spheres on the dish's gram nodes), a leg's share of the
+  // 1000 kg lander (250 kg) at the paper's 4 m/s, the paper scene's DEM step (0.05 Rayleigh).
+  const FootpadDrop drop = footpad_drop(200, 0.0405, 0.0495, 250.0, 4.0, 5.87e-5);
+  coupling::CouplingOptions o;
+  o.multi_rate_steps = k;
+  coupling::CoupledSimulation sim(drop.soil, drop.bodies, {drop.mesh}, {drop.dish}, o,
+                                  BackendKind::cpu, serial());
+  FootpadRun r;
+  const double v0 = drop.bodies.bodies[0].velocity.z;
+  const int steps = static_cast<int>(0.06 / drop.soil.time.step) / 16 * 16;
+  for (int n = 0; n < steps; n += k) {
+    sim.advance(k);
+    const coupling::CoupledEnergy e = sim.energy();
+    r.max_closure = std::max(r.max_closure, std::fabs(e.closure_error()));
+    r.plate_kinetic_peak = std::max(r.plate_kinetic_peak, e.structure_kinetic);
+    if ((n + k) % 8 == 0) r.force.push_back(norm(sim.mesh_load(0).force));
+  }
+  r.soil_dissipated = sim.energy().soil.dissipated();
+  r.vz = sim.bodies().body_state(0).velocity.z;
+  r.impulse = drop.bodies.bodies[0].mass * (r.vz - v0);
+  return r;
+}
+
+TEST(MultiRate, FlexibleFootpadOnHeavySpheresKeepsItsLedgerAtLongSteps) {
+  const FootpadRun single = drop_footpad(1);
+  std::printf("k = 1: max |closure| %.3e, soil dissipated %.2f J, body vz %.6f m/s, plate kinetic "
+              "peak %.3e J\n",
+              single.max_closure, single.soil_dissipated, single.vz, single.plate_kinetic_peak);
+  std::vector<double> vz_error, force_error;
+  for (const int k : {2, 4, 8}) {
+    const FootpadRun r = drop_footpad(k);
+    vz_error.push_back(std::fabs(r.vz - single.vz));
+    // Mean |force difference| at the common samples (every 8 DEM steps), relative to the peak.
+    double sum = 0.0, peak = 0.0;
+    for (std::size_t i = 0; i < std::min(r.force.size(), single.force.size()); ++i) {
+      sum += std::fabs(r.force[i] - single.force[i]);
+      peak = std::max(peak, single.force[i]);
+    }
+    force_error.push_back(sum / static_cast<double>(single.force.size()) / peak);
+    std::printf("k = %d: max |closure| %.3e, soil dissipated %.2f J (%+.2f %%), body vz %.6f m/s "
+                "(error %.3e), mean force error %.3e of the peak, plate kinetic peak %.3e J\n",
+                k, r.max_closure, r.soil_dissipated,
+                100.0 * (r.soil_dissipated / single.soil_dissipated - 1.0), r.vz, vz_error.back(),
+                force_error.back(), r.plate_kinetic_peak);
+    // The ledger at k = 4 and 8. The elastic part of the mesh's path is linear in the long step
+    // (docs/theory/coupling.md section 7), so the soil's work on it is the structure's own but
+    // for the last DEM step's velocity (the trial's): the closure grows about linearly in h from
+    // k = 1's 4.6e-4 (measured 4.9e-4, 1.1e-3, 2.2e-3 at k = 2, 4, 8). 5e-3 is 2.3x the k = 8
+    // value and fails the Hermite path of the elastic part (the code before: 3.5e-3 and 1.8e-2
+    // at k = 4 and 8, the soil dissipating 3.8 % more than at k = 1 at k = 8 for energy that the
+    // plate never gave; now +0.15 % and +0.33 %). The 1 % bound on the soil's dissipation is 3x
+    // the k = 8 value and below the old 3.8 %.
+    if (k >= 4) {
+      EXPECT_LT(r.max_closure, 5e-3) << "k = " << k;
+      EXPECT_LT(std::fabs(r.soil_dissipated / single.soil_dissipated - 1.0), 1e-2) << "k = " << k;
+    }
+  }
+  // The force history converges towards k = 1: measured 2.5e-3, 6.2e-3, 1.5e-2 of the peak at
+  // k = 2, 4, 8, order 1.29 (first order is what the sampled contact events allow: a sphere
+  // meets the dish up to h - dt later). The errors must grow with k and the order exceed 0.8
+  // (the scatter of the contact events; no convergence would give 0).
+  const double order = std::log(force_error[2] / force_error[0]) / std::log(4.0);
+  std::printf("measured order of the mean force error in k dt (k = 2 to 8): %.2f\n", order);
+  EXPECT_GT(force_error[1], force_error[0]);
+  EXPECT_GT(force_error[2], force_error[1]);
+  EXPECT_GT(order, 0.8);
 }
 
 }  // namespace

@@ -246,6 +246,10 @@ class CoupledSimulation {
   std::vector<std::vector<Vec3>> start_positions_, start_velocities_;  // per mesh, long step start
   std::vector<std::vector<Vec3>> end_positions_, end_velocities_;      // per mesh, long step end
   std::vector<std::vector<Vec3>> given_velocities_;                    // per mesh, last given
+  // Per structure mesh: the vertices' rigid points (the body's pose, no elastic displacement) and
+  // their rigid-field velocities at the long step's start and end.
+  std::vector<std::vector<Vec3>> start_rigid_positions_, start_rigid_velocities_;
+  std::vector<std::vector<Vec3>> end_rigid_positions_, end_rigid_velocities_;
   std::vector<std::vector<Vec3>> predicted_nodes_, predicted_node_velocities_;  // per structure
   std::vector<Vec3> body_acceleration_, body_angular_acceleration_;  // last long step's mean
   bool implicit_exchange_ = false;
