@@ -132,10 +132,11 @@ geometry "${MARGIN:-0.5}" "${DEPTH:-0.8}" 0.15 ""
 # S0a (~3 s) row 1's model (footpads only) on this build. PREDICTION: row 1 to every printed digit (116.0 kN,
 # 169.7 / 224.4 mm, 2049 broken bonds): the same code path, and the GPU reproduced the CPU bitwise.
 run s4_r45_footpads_only      primary 0.045 1 0.05  1e-5 --no-strut-contacts
-# S0b (~4 s) the struts touch the soil (the default now). PREDICTION against S0a: pad force 0 to -10 %, pad
-# penetration -5 to -15 %, strut soil force 5-20 kN per leg: the footpad joint is 100 mm above the pad bottom
-# and the lower cylinder's capsule 40 mm in radius, so it enters the soil once a pad is ~60 mm deep (row 1:
-# 139-224 mm), and it sits below the buffer, so it takes a share of the load the 90 kN stage caps.
+# S0b (~4 s) the struts touch the soil (the default now). PREDICTION against S0a (first written: pad force 0
+# to -10 %, penetration -5 to -15 %, strut force 5-20 kN per leg; REVISED after the CPU preview on a tiny bed,
+# docs/validation.md, gave 1.0 kN on one leg and the same pad results): pad results within 1 %, strut force
+# a few kN at most: the lower cylinder ends at the ankle above the dish's centre and, at 34 degrees, leaves
+# the dish's footprint (radius 0.225 m) only 0.33 m above it, so the soil it could touch is the crater's rim.
 run s4_r45_struts             primary 0.045 1 0.05  1e-5
 # S1 (~8 s) the paper's structural level (FEM dishes, cabin skin, strut beams on the bodies; no structure
 # damping: the paper gives none) on row 1's bed. PREDICTION against S0b: force within +-5 % (110-122 kN, best guess
