@@ -59,6 +59,8 @@ fi
 # session-4 rows); leave the sizes unset on the device. DURATION, when set, overrides every row's.
 COMMON="--backend ${BACKEND:-cuda} --max-overlap 0.75 --level"
 ONLY=${ONLY:-.}
+# EXTRA: driver options added to every row, e.g. EXTRA=--no-strut-contacts (all rows footpads only,
+# should the struts' capsule contacts fail on the device: S0a against S0b tells).
 THREADS=${THREADS:-$(nproc)}  # host threads of the flexible rows' FEM structures (one per structure;
                               # results are bitwise independent of the count, coupling tests)
 ROW_MARGIN= ROW_DEPTH= ROW_DURATION= ROW_BED=
@@ -96,7 +98,7 @@ run() {  # run NAME READING RADIUS SEED STEP_FRACTION SETTLE_TOLERANCE [extra dr
   timeout $(( left - 5 )) "$D" $COMMON --margin "$ROW_MARGIN" --depth "$ROW_DEPTH" --duration "$ROW_DURATION" \
     --radius "$radius" --seed "$seed" --step-fraction "$fraction" --settle-tolerance "$settle" \
     --bed-cache "$BEDS/bed${ROW_BED}_r${radius}_s${seed}_m${ROW_MARGIN}_d${ROW_DEPTH}.bin" \
-    --csv "$OUTDIR/$name.csv" --summary "$y" "$@" >"$OUTDIR/$name.log" 2>&1
+    --csv "$OUTDIR/$name.csv" --summary "$y" "$@" ${EXTRA:-} >"$OUTDIR/$name.log" 2>&1
   rc=$?
   wall=$(awk "BEGIN{printf \"%.1f\", ($(date +%s%N) - $start) / 1e9}")
   echo "$name,$reading,$radius,$seed,$fraction,$(value bond_modulus_Pa "$y"),$(value bond_poisson_ratio "$y"),$rc,$wall,$(value particles "$y"),$(value bonds "$y"),$(value steps "$y"),$(value peak_leg_force_kN "$y"),$(value mean_max_pad_penetration_mm "$y"),$(value max_pad_penetration_mm "$y"),$(value max_com_descent_mm "$y"),$(value max_buffer_stroke_mm "$y"),$(value broken_bonds "$y"),$(value max_closure "$y"),$(value final_cabin_vz "$y"),$(value max_particle_overlap_ratio_sampled "$y"),$(value fidelity "$y"),$(value bed_side_m "$y"),$(value bed_depth_m "$y"),$(value max_ledger_closure "$y"),$(value peak_structure_strain_J "$y"),$(value strut_contacts "$y"),$(value peak_total_strut_force_kN "$y")" \
