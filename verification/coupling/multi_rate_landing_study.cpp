@@ -42,6 +42,7 @@ struct Options {
 
 struct Run {
   int k = 1;
+  double time_step = 0.0;  ///< the DEM step, s
   double seconds = 0.0;
   coupling::LandingSummary summary;
   double end_closure = 0.0;
@@ -67,6 +68,7 @@ Run land(const Options& o, int k) {
   serial.threads = 1;
   Run r;
   r.k = k;
+  r.time_step = soil.time.step;
   coupling::LanderLanding landing(soil, model, 1, BackendKind::cpu, serial);
   const std::int64_t steps = static_cast<std::int64_t>(o.duration / soil.time.step) / 16 * 16;
   std::FILE* history = o.history.empty() ? nullptr
@@ -117,6 +119,7 @@ Run drop_dish(const Options& o, int k) {
                                   BackendKind::cpu, serial);
   Run r;
   r.k = k;
+  r.time_step = scene.time.step;
   const std::int64_t steps = static_cast<std::int64_t>(o.duration / scene.time.step) / 16 * 16;
   std::FILE* history = o.history.empty() ? nullptr
                                          : std::fopen((o.history + "_k" + std::to_string(k) + ".csv").c_str(), "w");
@@ -152,6 +155,19 @@ Run drop_dish(const Options& o, int k) {
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (history != nullptr) std::fclose(history);
   return r;
+}
+
+/// Mean |difference| of the run's series from the reference's at the run's samples.
+double mean_difference(const Run& run, const Run& ref, const std::vector<double> Run::*series) {
+  double sum = 0.0;
+  std::size_t count = 0;
+  const std::size_t stride = static_cast<std::size_t>(run.k / ref.k);
+  const std::vector<double>& a = run.*series;
+  const std::vector<double>& b = ref.*series;
+  for (std::size_t n = 0; n < a.size() && (n + 1) * stride - 1 < b.size(); ++n, ++count) {
+    sum += std::fabs(a[n] - b[(n + 1) * stride - 1]);
+  }
+  return count > 0 ? sum / static_cast<double>(count) : 0.0;
 }
 
 /// Largest difference of `a` (sampled every k_a steps) from the reference (every step of k_ref)
@@ -211,7 +227,7 @@ int main(int argc, char** argv) {
   std::FILE* csv = o.csv.empty() ? nullptr : std::fopen(o.csv.c_str(), "w");
   if (csv != nullptr) {
     std::fprintf(csv, "k,seconds,speed_up,peak_total_force,peak_force_error,max_force_error,"
-                      "max_cabin_vz_error,max_closure,end_closure\n");
+                      "max_cabin_vz_error,max_closure,end_closure,blew_up,mean_force_error,long_step_s\n");
   }
   const Run& ref = runs.front();
   std::printf("%3s %8s %7s %10s %30s %10s %10s %10s %10s\n", "k", "wall s", "speedup", "peak F N",
@@ -226,11 +242,14 @@ int main(int argc, char** argv) {
                 r.summary.max_closure_error, r.end_closure, r.blew_up ? "  BLEW UP" : "");
     if (r.blew_up) std::printf("    %s\n", r.diagnosis.c_str());
     if (csv != nullptr) {
-      std::fprintf(csv, "%d,%.4f,%.4f,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e\n", r.k, r.seconds,
+      std::fprintf(csv, "%d,%.4f,%.4f,%.6e,%.6e,%.6e,%.6e,%.6e,%.6e,%d,%.6e,%.6e\n", r.k, r.seconds,
                    ref.seconds / r.seconds, r.summary.peak_total_force,
                    std::fabs(r.summary.peak_total_force - ref.summary.peak_total_force) /
                        ref.summary.peak_total_force,
-                   force_error, vz_error, r.summary.max_closure_error, r.end_closure);
+                   force_error, vz_error, r.summary.max_closure_error, r.end_closure,
+                   r.blew_up ? 1 : 0,
+                   mean_difference(r, ref, &Run::total_force) / ref.summary.peak_total_force,
+                   r.time_step * r.k);
     }
   }
   if (csv != nullptr) std::fclose(csv);
