@@ -301,3 +301,42 @@ TEST(LanderMultiRateLanding, MultiRateLandingConvergesToTheSingleRateOne) {
 
 }  // namespace
 }  // namespace touchdown::verification
+
+namespace touchdown::verification {
+namespace {
+
+TEST(LanderMultiRateLanding, FlexibleLandingLedgerClosesAtFourAndEightDemStepsPerLongStep) {
+  // The flexible lander (every structure in the loop) on the patches with the multibody system and
+  // the structures once per k DEM steps. The patches' DEM step is halved (5.8e-5 s, the paper
+  // scene's) so that k = 8 (h = 4.6e-4 s) stays inside the engaged honeycomb's stable step
+  // (8.5e-4 s). The ledger bound is the single-rate test's 1e-3 (the coupling's interaction
+  // mismatch; measured here at 0.0599 s: -4.6e-4 at k = 4, -5.5e-4 at k = 8, the coupled
+  // closure up to 1.0e-4; k = 1 at this step -2.2e-4, docs/verification/coupling.md "Multi-rate
+  // at the flexible level"). These light spheres
+  // (R = 20-24 mm) hardly damp the dishes, so this case does not separate the fixed path of the
+  // dishes' meshes from the old one; coupling_multi_rate_test's footpad on the paper bed's heavy
+  // spheres does.
+  for (const int k : {4, 8}) {
+    lander::LanderModel model = patch_lander(lander::LanderFidelity::flexible);
+    model.description.multi_rate_steps = k;
+    Scene soil = four_patches();
+    soil.time.step *= 0.5;
+    BackendOptions serial;
+    serial.threads = 1;
+    coupling::LanderLanding landing(soil, model, 1, BackendKind::cpu, serial);
+    const std::int64_t steps = static_cast<std::int64_t>(0.06 / soil.time.step) / 8 * 8;
+    landing.advance(steps);
+    const coupling::LandingEnergies& e = landing.last().energies;
+    std::printf("flexible, k = %d: peak total force %.1f N, ledger closure at %.4f s %.3e, largest "
+                "coupled closure %.3e, FEM strain at the ledger instant %.3e J\n",
+                k, landing.summary().peak_total_force, e.time, e.closure_error(),
+                landing.summary().max_closure_error, landing.summary().ledger.structure_strain);
+    EXPECT_GT(landing.summary().peak_total_force, 0.0) << "k = " << k;
+    EXPECT_GT(landing.summary().ledger.structure_strain, 0.0) << "k = " << k;
+    EXPECT_LT(std::fabs(e.closure_error()), 1e-3) << "k = " << k;
+    EXPECT_LT(landing.summary().max_closure_error, 1e-3) << "k = " << k;
+  }
+}
+
+}  // namespace
+}  // namespace touchdown::verification
