@@ -6,13 +6,21 @@
 /// device), advance(1), mesh_contacts() (device to host). Prints, per step: the time of each part,
 /// the bytes moved, and advance(1) of the same bed without meshes (what the mesh kernel adds).
 ///
-///   touchdown_cuda_mesh_exchange_bench [--steps 300] [--side 58]
+/// --struts adds the lander's strut capsule chains (lander.strut_contacts: 4 per leg, upper and
+/// lower cylinder and two secondary struts, one element each: 16 chains), slanted tubes beside
+/// each pad whose lowest point sinks with it, and drives the step as the coupled landing does
+/// (CoupledSimulation::long_step at k = 1 and LanderLanding::sample): set_mesh_motion for each pad
+/// and set_capsule_motion for each chain, advance(1), mesh_contacts(), capsule_contacts(),
+/// plane_forces(), mesh_contacts() again (collect_loads) and energies() (the ledger sample).
+///
+///   touchdown_cuda_mesh_exchange_bench [--steps 300] [--side 58] [--struts]
 
 #include <fmt/core.h>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -22,6 +30,7 @@
 #include "touchdown/backend.hpp"
 #include "touchdown/cuda_backend.hpp"
 #include "touchdown/errors.hpp"
+#include "touchdown_cuda/tuning.hpp"
 
 namespace {
 
@@ -57,7 +66,30 @@ touchdown::TriangleMesh footpad(const std::string& name, double cx, double cy, d
   return mesh;
 }
 
-touchdown::Scene make_scene(int side, bool with_meshes, int steps) {
+/// Chains per pad (lander_model.cpp: upper and lower cylinder, secondary struts - and +).
+constexpr int kChainsPerPad = 4;
+
+/// A strut beside a pad: one element from just outside the pad's rim (its lowest point 0.05
+/// diameters below the pad's, so that it touches the lattice between sphere tops from the start,
+/// overlaps below a tenth of a sphere radius) up and outwards, in direction `angle` (rad) around
+/// the pad centre.
+touchdown::CapsuleChain strut(const std::string& name, double cx, double cy, double z0,
+                              double diameter, double angle, int material) {
+  touchdown::CapsuleChain c;
+  c.name = name;
+  c.material = material;
+  const double radius = diameter;  // a tube of two sphere diameters beside a pad of ten
+  const double ux = std::cos(angle), uy = std::sin(angle);
+  const double lowest = z0 - 0.05 * diameter;
+  c.nodes = {{cx + 6.0 * diameter * ux, cy + 6.0 * diameter * uy, lowest + radius},
+             {cx + 12.0 * diameter * ux, cy + 12.0 * diameter * uy,
+              lowest + radius + 10.0 * diameter}};
+  c.segments = {{0, 1}};
+  c.radii = {radius};
+  return c;
+}
+
+touchdown::Scene make_scene(int side, bool with_meshes, bool with_struts, int steps) {
   touchdown::bench::DenseBedParameters p;
   p.spheres_per_side = side;
   p.total_steps = steps + 100;
@@ -83,6 +115,12 @@ touchdown::Scene make_scene(int side, bool with_meshes, int steps) {
     int k = 0;
     for (double cx : {q, 3.0 * q}) {
       for (double cy : {q, 3.0 * q}) {
+        if (with_struts) {
+          for (int c = 0; c < kChainsPerPad; ++c) {
+            scene.capsules.push_back(strut(fmt::format("leg {} strut {}", k, c), cx, cy, top,
+                                           p.diameter, 0.5 * M_PI * c + 0.25 * M_PI, 1));
+          }
+        }
         scene.meshes.push_back(footpad(fmt::format("pad {}", k++), cx, cy, top, pad, 20, 15, 1));
       }
     }
@@ -96,30 +134,48 @@ int main(int argc, char** argv) {
   CLI::App app{"CUDA backend: cost of the mesh-wall exchange per coupled step"};
   int side = 58;
   int steps = 300;
+  bool struts = false;
+  bool emulated = false;
   app.add_option("--side", side, "spheres per side of the lattice (58: 195,112)");
   app.add_option("--steps", steps, "timed coupled steps");
+  app.add_flag("--struts", struts,
+               "add the lander's 16 strut capsule chains and the coupled landing's reads per step");
+  app.add_flag("--emulated", emulated,
+               "run the host emulation of the kernels (checks the driver without a GPU; its times "
+               "say nothing about the device)");
   CLI11_PARSE(app, argc, argv);
   try {
-    if (!touchdown::cuda_backend_usable()) {
+    const auto make_backend = [emulated](const touchdown::Scene& s) {
+      return emulated ? touchdown::make_cuda_emulated_backend(s, {}, touchdown::CudaTuning{})
+                      : touchdown::make_cuda_backend(s, {});
+    };
+    if (!emulated && !touchdown::cuda_backend_usable()) {
       std::printf("no usable CUDA device: %s\n", touchdown::cuda_backend_unavailable_reason().c_str());
       return 1;
     }
-    const int warmup = 20;
+    const int warmup = emulated ? 2 : 20;
     const double sink = 0.3;  // m/s, the pads' speed into the bed
     // Baseline: the same bed without meshes, stepped one advance(1) at a time.
     double baseline = 0.0;
     {
-      const touchdown::Scene scene = make_scene(side, false, steps + warmup);
-      auto backend = touchdown::make_cuda_backend(scene, {});
+      const touchdown::Scene scene = make_scene(side, false, false, steps + warmup);
+      auto backend = make_backend(scene);
       for (int s = 0; s < warmup; ++s) backend->advance(1);
       const auto start = Clock::now();
       for (int s = 0; s < steps; ++s) backend->advance(1);
       baseline = seconds_since(start) / steps;
     }
-    const touchdown::Scene scene = make_scene(side, true, steps + warmup);
-    auto backend = touchdown::make_cuda_backend(scene, {});
-    double motion = 0.0, advance = 0.0, contacts = 0.0;
-    std::size_t records = 0, max_records = 0;
+    const touchdown::Scene scene = make_scene(side, true, struts, steps + warmup);
+    auto backend = make_backend(scene);
+    double motion = 0.0, chain_motion = 0.0, advance = 0.0, contacts = 0.0, chain_contacts = 0.0,
+           other_reads = 0.0;
+    std::size_t records = 0, max_records = 0, chain_records = 0, max_chain_records = 0;
+    std::size_t nodes = 0, segments = 0;
+    for (const auto& c : scene.capsules) {
+      nodes += c.nodes.size();
+      segments += c.segments.size();
+    }
+    double sink_check = 0.0;  // keeps the reads' results alive
     std::size_t vertices = 0, triangles = 0;
     for (const auto& m : scene.meshes) {
       vertices += m.vertices.size();
@@ -135,32 +191,76 @@ int main(int argc, char** argv) {
         backend->set_mesh_motion(k, positions, velocities);
       }
       const auto moved = Clock::now();
+      for (std::size_t k = 0; k < scene.capsules.size(); ++k) {
+        std::vector<Vec3> positions = scene.capsules[k].nodes;
+        for (Vec3& x : positions) x.z -= sink * t;
+        const std::vector<Vec3> velocities(positions.size(), Vec3{0.0, 0.0, -sink});
+        const std::vector<Vec3> angular(positions.size(), Vec3{});
+        backend->set_capsule_motion(k, positions, velocities, angular);
+      }
+      const auto chains_moved = Clock::now();
       backend->advance(1);
       const auto advanced = Clock::now();
       const std::vector<touchdown::MeshContactForce> c = backend->mesh_contacts();
       const auto read = Clock::now();
+      std::size_t chain_count = 0;
+      auto chains_read = read;
+      auto all_read = read;
+      if (struts) {
+        chain_count = backend->capsule_contacts().size();
+        chains_read = Clock::now();
+        for (const Vec3& f : backend->plane_forces()) sink_check += f.z;
+        sink_check += static_cast<double>(backend->mesh_contacts().size());
+        sink_check += backend->energies().translational_kinetic;
+        all_read = Clock::now();
+      }
       if (s >= warmup) {
         motion += std::chrono::duration<double>(moved - start).count();
-        advance += std::chrono::duration<double>(advanced - moved).count();
+        chain_motion += std::chrono::duration<double>(chains_moved - moved).count();
+        advance += std::chrono::duration<double>(advanced - chains_moved).count();
         contacts += std::chrono::duration<double>(read - advanced).count();
+        chain_contacts += std::chrono::duration<double>(chains_read - read).count();
+        other_reads += std::chrono::duration<double>(all_read - chains_read).count();
         records += c.size();
         max_records = std::max(max_records, c.size());
+        chain_records += chain_count;
+        max_chain_records = std::max(max_chain_records, chain_count);
       }
     }
     const double per = 1e6 / steps;
-    std::printf("bed: %zu spheres; %zu footpads, %zu triangles, %zu vertices; %d coupled steps\n\n",
-                scene.particles.size(), scene.meshes.size(), triangles, vertices, steps);
+    std::printf("bed: %zu spheres; %zu footpads, %zu triangles, %zu vertices; %zu capsule chains, "
+                "%zu elements, %zu nodes; %d coupled steps\n\n",
+                scene.particles.size(), scene.meshes.size(), triangles, vertices,
+                scene.capsules.size(), segments, nodes, steps);
     std::printf("| part | us per step | bytes per step |\n|---|---|---|\n");
     std::printf("| set_mesh_motion (4 pads, host to device) | %.1f | %zu |\n", motion * per,
                 vertices * 2 * sizeof(Vec3) + triangles * 2 * sizeof(Vec3));
-    std::printf("| advance(1) with the mesh kernel | %.1f | - |\n", advance * per);
+    if (struts) {
+      std::printf("| set_capsule_motion (%zu chains, host to device) | %.1f | %zu |\n",
+                  scene.capsules.size(), chain_motion * per, (3 * nodes + 2 * segments) * sizeof(Vec3));
+    }
+    std::printf("| advance(1) with the mesh%s kernels | %.1f | - |\n",
+                struts ? " and capsule" : "", advance * per);
     std::printf("| mesh_contacts() (device to host, sorted) | %.1f | %.0f (%.1f contacts mean, %zu max) |\n",
                 contacts * per, static_cast<double>(records) / steps * 136.0,
                 static_cast<double>(records) / steps, max_records);
+    if (struts) {
+      std::printf("| capsule_contacts() (device to host, sorted) | %.1f | %.0f (%.1f contacts mean, %zu max) |\n",
+                  chain_contacts * per,
+                  static_cast<double>(chain_records) / steps *
+                      static_cast<double>(sizeof(touchdown::CapsuleContactForce)),
+                  static_cast<double>(chain_records) / steps, max_chain_records);
+      std::printf("| plane_forces(), mesh_contacts() again, energies() | %.1f | - |\n",
+                  other_reads * per);
+    }
     std::printf("| advance(1), same bed without meshes | %.1f | - |\n", baseline * 1e6);
-    std::printf("| exchange (motion + contacts) | %.1f | - |\n", (motion + contacts) * per);
-    std::printf("| mesh kernel and its launches (advance difference) | %.1f | - |\n",
+    const double exchange = motion + chain_motion + contacts + chain_contacts + other_reads;
+    std::printf("| exchange (motion + contacts%s) | %.1f | - |\n",
+                struts ? " + the other reads" : "", exchange * per);
+    std::printf("| wall kernels and their launches (advance difference) | %.1f | - |\n",
                 advance * per - baseline * 1e6);
+    std::printf("| coupled step (exchange + advance) | %.1f | - |\n", (exchange + advance) * per);
+    if (sink_check == 1e300) std::printf("\n");  // never: keeps the reads from being dropped
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;

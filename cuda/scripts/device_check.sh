@@ -12,7 +12,8 @@
 #   memcheck  compute-sanitizer memcheck on a small selection of the GPU tests
 #   memcheck2 memcheck (and racecheck) of the bond, absorbing, mesh and capsule kernels
 #   racecheck compute-sanitizer racecheck and synccheck on a small selection
-#   meshbench the cost of the mesh-wall exchange per coupled step (4 footpads x 600 triangles)
+#   meshbench the cost of the mesh-wall exchange per coupled step (4 footpads x 600 triangles),
+#             then with the lander's 16 strut capsule chains (--struts)
 #   variants  the benchmark of builds with other block sizes / register caps (standard bed only)
 # Logs go to $OUT (or ./device_out). Usage: cuda/scripts/device_check.sh build tests bench
 # BUILD=<dir> uses binaries built elsewhere (default build/dev; without the build stage they must
@@ -90,6 +91,11 @@ if has meshbench; then
   timeout 300 $BUILD/bench/cuda/touchdown_cuda_mesh_exchange_bench >"$OUT/meshbench.log" 2>&1
   echo "meshbench rc=$?" | tee -a "$OUT/summary.txt"
   cat "$OUT/meshbench.log" | tee -a "$OUT/summary.txt"
+  log "benchmark: the coupled landing's step (4 footpads + 16 strut capsule chains, all its reads)"
+  timeout 300 $BUILD/bench/cuda/touchdown_cuda_mesh_exchange_bench --struts \
+    >"$OUT/meshbench_struts.log" 2>&1
+  echo "meshbench --struts rc=$?" | tee -a "$OUT/summary.txt"
+  cat "$OUT/meshbench_struts.log" | tee -a "$OUT/summary.txt"
 fi
 if has sweep; then
   log "benchmark: sweep and stream path"
