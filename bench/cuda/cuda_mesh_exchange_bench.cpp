@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -36,6 +37,22 @@ namespace {
 
 using touchdown::Vec3;
 using Clock = std::chrono::steady_clock;
+
+/// FNV-1a over the bytes of what the steps read: equal hashes before and after a change of the
+/// engine's host path say that it read the same bits (the results are deterministic).
+struct ResultHash {
+  std::uint64_t value = 14695981039346656037ull;
+  void add(const void* data, std::size_t bytes) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < bytes; ++i) value = (value ^ p[i]) * 1099511628211ull;
+  }
+  void add(double x) { add(&x, sizeof x); }
+  void add(const Vec3& v) {
+    add(v.x);
+    add(v.y);
+    add(v.z);
+  }
+};
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
@@ -175,7 +192,17 @@ int main(int argc, char** argv) {
       nodes += c.nodes.size();
       segments += c.segments.size();
     }
-    double sink_check = 0.0;  // keeps the reads' results alive
+    ResultHash hash;  // of every record and sum read (keeps the reads' results alive, too)
+    const auto add_mesh = [&hash](const std::vector<touchdown::MeshContactForce>& read) {
+      for (const auto& r : read) {
+        hash.add(&r.mesh, sizeof r.mesh);
+        hash.add(&r.triangle, sizeof r.triangle);
+        hash.add(&r.particle, sizeof r.particle);
+        hash.add(r.point);
+        hash.add(r.force);
+        hash.add(r.overlap);
+      }
+    };
     std::size_t vertices = 0, triangles = 0;
     for (const auto& m : scene.meshes) {
       vertices += m.vertices.size();
@@ -206,13 +233,38 @@ int main(int argc, char** argv) {
       std::size_t chain_count = 0;
       auto chains_read = read;
       auto all_read = read;
+      std::vector<touchdown::CapsuleContactForce> chain_records_now;
+      std::vector<Vec3> planes;
+      std::vector<touchdown::MeshContactForce> again;
+      touchdown::EnergyReport energy;
       if (struts) {
-        chain_count = backend->capsule_contacts().size();
+        chain_records_now = backend->capsule_contacts();
+        chain_count = chain_records_now.size();
         chains_read = Clock::now();
-        for (const Vec3& f : backend->plane_forces()) sink_check += f.z;
-        sink_check += static_cast<double>(backend->mesh_contacts().size());
-        sink_check += backend->energies().translational_kinetic;
+        planes = backend->plane_forces();
+        again = backend->mesh_contacts();
+        energy = backend->energies();
         all_read = Clock::now();
+      }
+      add_mesh(c);
+      for (const auto& r : chain_records_now) {
+        hash.add(&r.chain, sizeof r.chain);
+        hash.add(&r.particle, sizeof r.particle);
+        hash.add(r.point);
+        hash.add(r.axis_point);
+        hash.add(r.force);
+        hash.add(r.torque);
+        hash.add(r.overlap);
+      }
+      for (const Vec3& f : planes) hash.add(f);
+      add_mesh(again);
+      if (struts) {
+        for (double e : {energy.translational_kinetic, energy.rotational_kinetic,
+                         energy.gravitational_potential, energy.normal_elastic,
+                         energy.tangential_elastic, energy.normal_damping_work,
+                         energy.friction_work, energy.work_by_moving_walls}) {
+          hash.add(e);
+        }
       }
       if (s >= warmup) {
         motion += std::chrono::duration<double>(moved - start).count();
@@ -260,7 +312,9 @@ int main(int argc, char** argv) {
     std::printf("| wall kernels and their launches (advance difference) | %.1f | - |\n",
                 advance * per - baseline * 1e6);
     std::printf("| coupled step (exchange + advance) | %.1f | - |\n", (exchange + advance) * per);
-    if (sink_check == 1e300) std::printf("\n");  // never: keeps the reads from being dropped
+    std::printf("\nhash of every record and sum read (FNV-1a; equal before and after a change of the "
+                "host path): %016llx\n",
+                static_cast<unsigned long long>(hash.value));
   } catch (const std::exception& e) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;
