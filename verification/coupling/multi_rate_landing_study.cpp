@@ -4,9 +4,15 @@
 /// flexible level").
 ///
 ///   coupling_multi_rate_landing_study [k ...] [--duration S] [--mass KG] [--speed M/S]
-///                                     [--buffer N1 N2] [--step-scale F] [--max-overlap F] [--dish SPHERES] [--radius MIN MAX] [--dt S] [--explicit] [--history FILE] [--csv FILE]
+///       [--buffer N1 N2] [--step-scale F] [--max-overlap F] [--dish SPHERES] [--radius MIN MAX]
+///       [--dt S] [--explicit] [--history FILE] [--csv FILE]
+///   coupling_multi_rate_landing_study --pad [plate thickness, m]
 ///
 /// --csv FILE writes one row per k (error and speed-up against the first k given, normally 1).
+/// --dish: one footpad dish on its body over a bed (footpad_drop_support.hpp) instead of the
+/// lander. --pad: the flexible pad drop at the bed's step, dt/2 and dt/4 (k = 1): the plate's
+/// energy, the closure and the momentum residual with and without the plate's relative momentum
+/// S (the two-way inertia experiment of docs/theory/coupling.md section 6).
 
 #include <algorithm>
 #include <chrono>
@@ -17,6 +23,7 @@
 #include <vector>
 
 #include "footpad_drop_support.hpp"
+#include <exception>
 #include "four_patches_support.hpp"
 #include "touchdown/coupling/lander_landing.hpp"
 #include "touchdown/errors.hpp"
@@ -186,8 +193,45 @@ double largest_difference(const Run& run, const Run& ref, const std::vector<doub
 }  // namespace
 }  // namespace touchdown::verification
 
+namespace touchdown::verification {
+// EXPERIMENT: the flexible pad drop (flexible_pad_support.hpp) at DEM step scale, k, printing the
+// plate's energy, the closure and the momentum residual with the plate's relative momentum.
+inline void pad_experiment(double step_scale, int k, double duration, double thickness) {
+  Scene scene = flexible_test_bed();
+  scene.time.step *= step_scale;
+  const FlexiblePad pad = flexible_pad(flexible_bed_top(scene) + 0.002, 1.0, 1, thickness);
+  coupling::CouplingOptions o;
+  o.multi_rate_steps = k;
+  BackendOptions serial;
+  serial.threads = 1;
+  coupling::CoupledSimulation sim(scene, pad.bodies, {pad.mesh}, {pad.structure}, o, BackendKind::cpu, serial);
+  const Vec3 p0 = sim.linear_momentum() + sim.structure_relative_momentum();
+  double peak = 0.0, worst_p = 0.0, worst_p1 = 0.0;
+  const int steps = static_cast<int>(duration / scene.time.step) / k * k;
+  try {
+    for (int n = 0; n < steps; n += k) {
+      sim.advance(k);
+      peak = std::max(peak, sim.structure(0).mechanical_energy());
+      worst_p = std::max(worst_p, norm(sim.linear_momentum() + sim.structure_relative_momentum() - p0 - sim.external_impulse()));
+      worst_p1 = std::max(worst_p1, norm(sim.linear_momentum() - (p0 - Vec3{}) - sim.external_impulse()));
+    }
+  } catch (const std::exception& e) {
+    std::printf("stopped at %.4f s: %.200s\n", sim.time(), e.what());
+  }
+  const coupling::CoupledEnergy e = sim.energy();
+  std::printf("pad dt x %.3g, k = %d: plate energy peak %.3e J, end %.3e J, frame work %.3e J, closure %.3e, "
+              "|p + S - p0 - impulse| %.3e, |p - p0 - impulse| %.3e N s (impulse %.3f), body vz %.6f\n",
+              step_scale, k, peak, sim.structure(0).mechanical_energy(), e.structure_frame_work,
+              e.closure_error(), worst_p, worst_p1, norm(sim.external_impulse()), sim.bodies().body_state(0).velocity.z);
+}
+}  // namespace touchdown::verification
+
 int main(int argc, char** argv) {
   using namespace touchdown::verification;
+  if (argc > 1 && std::string(argv[1]) == "--pad") {
+    for (double scale : {1.0, 0.5, 0.25}) pad_experiment(scale, 1, 0.06, argc > 2 ? std::atof(argv[2]) : 0.002);
+    return 0;
+  }
   Options o;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
