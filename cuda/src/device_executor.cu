@@ -134,6 +134,22 @@ class DeviceExecutor final : public Executor<Real> {
     TD_CUDA(cudaMemcpyAsync(d, s, bytes, cudaMemcpyDeviceToDevice, stream_));
   }
   std::size_t bytes_allocated() const override { return bytes_ + scratch_bytes_; }
+  void* allocate_host(std::size_t bytes) override {
+    void* p = nullptr;
+    TD_CUDA(cudaMallocHost(&p, std::max<std::size_t>(bytes, 1)));
+    return p;
+  }
+  void release_host(void* pointer) noexcept override {
+    if (pointer != nullptr) cudaFreeHost(pointer);
+  }
+  void upload_queued(void* d, const void* s, std::size_t bytes) override {
+    if (bytes == 0) return;
+    TD_CUDA(cudaMemcpyAsync(d, s, bytes, cudaMemcpyHostToDevice, stream_));
+  }
+  void download_queued(void* d, const void* s, std::size_t bytes) override {
+    if (bytes == 0) return;
+    TD_CUDA(cudaMemcpyAsync(d, s, bytes, cudaMemcpyDeviceToHost, stream_));
+  }
 
   void bind(const KernelArguments<Real>& arguments) override {
     TD_CUDA(cudaStreamSynchronize(stream_));
@@ -181,6 +197,11 @@ class DeviceExecutor final : public Executor<Real> {
   void reduce(double* host_out) override {
     launch_reduce(a_.constants, a_.accumulated, a_.instant, a_.plane_force, reduced_, stream_);
     download(host_out, reduced_, reduced_size(a_.constants.plane_count) * sizeof(double));
+  }
+
+  void reduce_queued(double* host_out) override {
+    launch_reduce(a_.constants, a_.accumulated, a_.instant, a_.plane_force, reduced_, stream_);
+    download_queued(host_out, reduced_, reduced_size(a_.constants.plane_count) * sizeof(double));
   }
 
   void synchronize() override { TD_CUDA(cudaStreamSynchronize(stream_)); }
@@ -247,6 +268,8 @@ class DeviceExecutor final : public Executor<Real> {
   template <typename Record>
   void launch(Recorded& r, Record&& record) {
     if (r.exec == nullptr) {
+      // Queued copies (the coupled step's motion upload) finish before a capture on the stream.
+      TD_CUDA(cudaStreamSynchronize(stream_));
       TD_CUDA(cudaGraphCreate(&r.graph, 0));
       record(r.graph);
       TD_CUDA(cudaGraphInstantiate(&r.exec, r.graph, 0));

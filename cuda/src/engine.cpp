@@ -4,10 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <utility>
+#include <vector>
 
 #include "bond_setup.hpp"
 #include "neighbour_body.hpp"
@@ -44,7 +46,11 @@ class Engine final : public EngineBase {
  public:
   Engine(const Scene& input, const BackendOptions& options, const CudaTuning& tuning,
          std::unique_ptr<Executor<Real>> executor);
-  ~Engine() override { release_all(); }
+  ~Engine() override {
+    release_all();
+    executor_->release_host(motion_host_);
+    executor_->release_host(readback_host_);
+  }
   Engine(const Engine&) = delete;
   Engine& operator=(const Engine&) = delete;
 
@@ -112,8 +118,39 @@ class Engine final : public EngineBase {
   /// The mesh alarm's message (the reference's wording).
   std::string mesh_alarm_message(const DeviceControl& control, std::int64_t& particle) const;
   void setup_capsules();
-  /// Uploads chain k's node state and boxes (the reference's, from the same positions).
+  /// Chain k's node state and boxes (the reference's, from the same positions) into the motion
+  /// mirror.
   void upload_capsule_state(std::size_t k);
+  /// Places the meshes' and chains' motion state and tables in one device block with a host
+  /// mirror, and uploads it.
+  void setup_motion_block();
+  /// Waits for a queued upload of the motion mirror before it is written again.
+  void wait_for_motion_upload();
+  /// Queues the upload of the motion mirror when a set_*_motion changed it (one copy for all
+  /// meshes and chains, in stream order before the steps).
+  void flush_motion();
+  /// What the coupled step reads after an advance (contacts, sums, control), fetched on the first
+  /// read with queued copies and one wait, then served from the host until the next advance.
+  struct StepReadback {
+    bool has_control = false;
+    DeviceControl control;
+    bool complete = false;
+    std::vector<double> reduced;
+    std::vector<double> bond_totals;
+    std::vector<MeshContactForce> mesh;
+    std::vector<CapsuleContactForce> capsule;
+  };
+  const StepReadback& step_readback() const;
+  void forget_readback() {
+    readback_.has_control = false;
+    readback_.complete = false;
+  }
+  DeviceControl current_control() const {
+    return readback_.has_control ? readback_.control : read_control();
+  }
+  static std::vector<double> sum_bond_partials(const double* partial, std::uint32_t blocks);
+  static std::vector<MeshContactForce> mesh_records(std::vector<MeshPoolEntry>& entries);
+  static std::vector<CapsuleContactForce> capsule_records(std::vector<CapsulePoolEntry>& entries);
   void allocate_capsule_pools(std::uint32_t capacity);
   /// Grows the capsule pools to hold `needed` entries (keeping the current pool) after a halt;
   /// the mesh evaluation of the halted step is redone too.
@@ -145,10 +182,12 @@ class Engine final : public EngineBase {
     std::vector<Vec3> positions;
     std::vector<Vec3> velocities;
     std::vector<int> triangles;  ///< 3 per triangle
-    /// [positions | velocities | triangle lower corners | upper corners] in one device buffer,
-    /// so that a motion update is one copy.
+    /// [positions | velocities | triangle lower corners | upper corners] in the motion block
+    /// (device) and its mirror (staging, host).
+    std::size_t state_offset = 0;
     Vec3* device_state = nullptr;
-    std::vector<Vec3> staging;
+    Vec3* staging = nullptr;
+    std::size_t state_size() const { return 2 * positions.size() + 2 * (triangles.size() / 3); }
   };
   std::vector<HostMesh> meshes_;
   std::vector<DeviceMesh> device_meshes_;
@@ -160,13 +199,27 @@ class Engine final : public EngineBase {
     std::vector<int> segment_nodes;  ///< 2 per segment
     std::vector<double> radii;
     /// [positions | velocities | angular velocities | segment lower corners | upper corners] in
-    /// one device buffer, so that a motion update is one copy.
+    /// the motion block (device) and its mirror (staging, host).
+    std::size_t state_offset = 0;
     Vec3* device_state = nullptr;
-    std::vector<Vec3> staging;
+    Vec3* staging = nullptr;
+    std::size_t state_size() const { return 3 * positions.size() + 2 * radii.size(); }
   };
   std::vector<HostChain> chains_;
   std::vector<DeviceCapsuleChain> device_chains_;
   DeviceCapsuleChain* device_chain_table_ = nullptr;
+  /// [mesh table | chain table | each mesh's state | each chain's state], 256-byte aligned parts:
+  /// the device block and its page-locked host mirror, uploaded in one copy.
+  std::byte* motion_device_ = nullptr;
+  std::byte* motion_host_ = nullptr;
+  std::size_t motion_bytes_ = 0;
+  std::size_t mesh_table_offset_ = 0;
+  std::size_t chain_table_offset_ = 0;
+  bool motion_dirty_ = false;      ///< the mirror holds motion not yet queued for upload
+  bool motion_in_flight_ = false;  ///< an upload of the mirror may still be reading it
+  mutable StepReadback readback_;
+  mutable std::byte* readback_host_ = nullptr;  ///< page-locked landing place of the readback
+  mutable std::size_t readback_bytes_ = 0;
   double rayleigh_time_step_ = 0.0;
   bool broken_ = false;
   std::string broken_message_;
@@ -245,6 +298,7 @@ Engine<Real>::Engine(const Scene& input, const BackendOptions& options, const Cu
 
   setup_meshes();
   setup_capsules();
+  setup_motion_block();
 
   // Particles in scene order; the first rebuild sorts them.
   std::vector<Double4> position(n);
@@ -322,6 +376,7 @@ Engine<Real>::Engine(const Scene& input, const BackendOptions& options, const Cu
   initial_rates_[2] = r[kAccumulatedTermCount + kRollingRate];
   initial_rates_[3] = r[kAccumulatedTermCount + kWallPower];
   initial_rates_[4] = r[kAccumulatedTermCount + kBoundaryDampingRate];
+  motion_in_flight_ = false;  // the downloads above waited for the first motion upload
 }
 
 template <typename Real>
@@ -463,34 +518,24 @@ void Engine<Real>::setup_meshes() {
     const VertexTriangles topology =
         build_vertex_triangles(m.triangles, static_cast<int>(m.positions.size()));
     DeviceMesh d;
-    const std::size_t vertices = m.positions.size();
     const std::size_t triangles = m.triangles.size() / 3;
-    m.device_state = allocate<Vec3>(2 * vertices + 2 * triangles);
-    m.staging.resize(2 * vertices + 2 * triangles);
     int* triangle_vertices = allocate<int>(m.triangles.size());
     executor_->upload(triangle_vertices, m.triangles.data(), m.triangles.size() * sizeof(int));
     int* start = allocate<int>(topology.start.size());
     executor_->upload(start, topology.start.data(), topology.start.size() * sizeof(int));
     int* members = allocate<int>(topology.triangles.size());
     executor_->upload(members, topology.triangles.data(), topology.triangles.size() * sizeof(int));
-    d.positions = m.device_state;
-    d.velocities = m.device_state + vertices;
-    d.triangle_vertices = triangle_vertices;
+    d.triangle_vertices = triangle_vertices;  // the state pointers: setup_motion_block()
     d.vertex_triangle_start = start;
     d.vertex_triangles = members;
-    d.triangle_lower = m.device_state + 2 * vertices;
-    d.triangle_upper = m.device_state + 2 * vertices + triangles;
     d.triangle_count = static_cast<std::int32_t>(triangles);
     d.material = in.material;
     total_triangles += triangles;
     meshes_.push_back(std::move(m));
     device_meshes_.push_back(d);
   }
-  device_mesh_table_ = allocate<DeviceMesh>(device_meshes_.size());
-  for (std::size_t k = 0; k < meshes_.size(); ++k) upload_mesh_state(k);
   DeviceMeshes& d = constants_.meshes;
   d.count = static_cast<std::int32_t>(meshes_.size());
-  d.meshes = device_mesh_table_;
   const std::size_t n = scene.particles.size();
   for (auto& slot : d.slot) {
     slot = allocate<Int2>(n * meshes_.size());
@@ -548,9 +593,10 @@ void Engine<Real>::upload_mesh_state(std::size_t k) {
   HostMesh& m = meshes_[k];
   const std::size_t triangles = m.triangles.size() / 3;
   const std::size_t vertices = m.positions.size();
-  std::copy(m.positions.begin(), m.positions.end(), m.staging.begin());
-  std::copy(m.velocities.begin(), m.velocities.end(), m.staging.begin() + static_cast<std::ptrdiff_t>(vertices));
-  Vec3* lower = m.staging.data() + 2 * vertices;
+  wait_for_motion_upload();
+  std::copy(m.positions.begin(), m.positions.end(), m.staging);
+  std::copy(m.velocities.begin(), m.velocities.end(), m.staging + vertices);
+  Vec3* lower = m.staging + 2 * vertices;
   Vec3* upper = lower + triangles;
   Vec3 mesh_lower{1e300, 1e300, 1e300};
   Vec3 mesh_upper{-1e300, -1e300, -1e300};
@@ -569,10 +615,11 @@ void Engine<Real>::upload_mesh_state(std::size_t k) {
     lower[t] = lo;
     upper[t] = hi;
   }
-  executor_->upload(m.device_state, m.staging.data(), m.staging.size() * sizeof(Vec3));
   device_meshes_[k].lower = mesh_lower;
   device_meshes_[k].upper = mesh_upper;
-  executor_->upload(device_mesh_table_ + k, &device_meshes_[k], sizeof(DeviceMesh));
+  std::memcpy(motion_host_ + mesh_table_offset_ + k * sizeof(DeviceMesh), &device_meshes_[k],
+              sizeof(DeviceMesh));
+  motion_dirty_ = true;
 }
 
 template <typename Real>
@@ -606,21 +653,20 @@ void Engine<Real>::set_mesh_motion(std::size_t mesh, const std::vector<Vec3>& po
 
 template <typename Real>
 std::vector<MeshContactForce> Engine<Real>::mesh_contacts() const {
+  if (meshes_.empty()) return {};
+  return step_readback().mesh;
+}
+
+template <typename Real>
+std::vector<MeshContactForce> Engine<Real>::mesh_records(std::vector<MeshPoolEntry>& entries) {
   std::vector<MeshContactForce> out;
-  if (meshes_.empty()) return out;
-  const DeviceControl control = read_control();
-  const std::uint32_t parity = control.mesh_parity;
-  const std::uint32_t used = control.mesh_used[parity];
-  std::vector<MeshPoolEntry> entries(used);
-  executor_->download(entries.data(), constants_.meshes.pool[parity],
-                      used * sizeof(MeshPoolEntry));
   // Pool places depend on thread timing; the reference's order is particle, mesh, contact.
   std::sort(entries.begin(), entries.end(), [](const MeshPoolEntry& a, const MeshPoolEntry& b) {
     if (a.particle != b.particle) return a.particle < b.particle;
     if (a.mesh != b.mesh) return a.mesh < b.mesh;
     return a.order < b.order;
   });
-  out.reserve(used);
+  out.reserve(entries.size());
   for (const MeshPoolEntry& e : entries) {
     MeshContactForce r;
     r.mesh = e.mesh;
@@ -750,8 +796,6 @@ void Engine<Real>::setup_capsules() {
     c.radii = in.radii;
     const std::size_t nodes = c.positions.size();
     const std::size_t segments = c.radii.size();
-    c.device_state = allocate<Vec3>(3 * nodes + 2 * segments);
-    c.staging.resize(3 * nodes + 2 * segments);
     int* segment_nodes = allocate<int>(c.segment_nodes.size());
     executor_->upload(segment_nodes, c.segment_nodes.data(), c.segment_nodes.size() * sizeof(int));
     auto* radii = allocate<double>(segments);
@@ -764,12 +808,7 @@ void Engine<Real>::setup_capsules() {
     executor_->upload(start, node_start.data(), node_start.size() * sizeof(int));
     int* members = allocate<int>(node_segments.size());
     executor_->upload(members, node_segments.data(), node_segments.size() * sizeof(int));
-    DeviceCapsuleChain d;
-    d.positions = c.device_state;
-    d.velocities = c.device_state + nodes;
-    d.angular_velocities = c.device_state + 2 * nodes;
-    d.segment_lower = c.device_state + 3 * nodes;
-    d.segment_upper = c.device_state + 3 * nodes + segments;
+    DeviceCapsuleChain d;  // the state pointers: setup_motion_block()
     d.segment_nodes = segment_nodes;
     d.radii = radii;
     d.node_segment_start = start;
@@ -781,11 +820,8 @@ void Engine<Real>::setup_capsules() {
     chains_.push_back(std::move(c));
     device_chains_.push_back(d);
   }
-  device_chain_table_ = allocate<DeviceCapsuleChain>(device_chains_.size());
-  for (std::size_t k = 0; k < chains_.size(); ++k) upload_capsule_state(k);
   DeviceCapsules& d = constants_.capsules;
   d.count = static_cast<std::int32_t>(chains_.size());
-  d.chains = device_chain_table_;
   const std::size_t n = scene.particles.size();
   for (auto& slot : d.slot) {
     slot = allocate<Int2>(n * chains_.size());
@@ -862,12 +898,11 @@ void Engine<Real>::upload_capsule_state(std::size_t k) {
   HostChain& c = chains_[k];
   const std::size_t nodes = c.positions.size();
   const std::size_t segments = c.radii.size();
-  std::copy(c.positions.begin(), c.positions.end(), c.staging.begin());
-  std::copy(c.velocities.begin(), c.velocities.end(),
-            c.staging.begin() + static_cast<std::ptrdiff_t>(nodes));
-  std::copy(c.angular_velocities.begin(), c.angular_velocities.end(),
-            c.staging.begin() + static_cast<std::ptrdiff_t>(2 * nodes));
-  Vec3* lower = c.staging.data() + 3 * nodes;
+  wait_for_motion_upload();
+  std::copy(c.positions.begin(), c.positions.end(), c.staging);
+  std::copy(c.velocities.begin(), c.velocities.end(), c.staging + nodes);
+  std::copy(c.angular_velocities.begin(), c.angular_velocities.end(), c.staging + 2 * nodes);
+  Vec3* lower = c.staging + 3 * nodes;
   Vec3* upper = lower + segments;
   Vec3 chain_lower{1e300, 1e300, 1e300};
   Vec3 chain_upper{-1e300, -1e300, -1e300};
@@ -884,10 +919,11 @@ void Engine<Real>::upload_capsule_state(std::size_t k) {
     chain_upper = {std::max(chain_upper.x, hi.x), std::max(chain_upper.y, hi.y),
                    std::max(chain_upper.z, hi.z)};
   }
-  executor_->upload(c.device_state, c.staging.data(), c.staging.size() * sizeof(Vec3));
   device_chains_[k].lower = chain_lower;
   device_chains_[k].upper = chain_upper;
-  executor_->upload(device_chain_table_ + k, &device_chains_[k], sizeof(DeviceCapsuleChain));
+  std::memcpy(motion_host_ + chain_table_offset_ + k * sizeof(DeviceCapsuleChain),
+              &device_chains_[k], sizeof(DeviceCapsuleChain));
+  motion_dirty_ = true;
 }
 
 template <typename Real>
@@ -938,14 +974,14 @@ void Engine<Real>::set_capsule_motion(std::size_t chain, const std::vector<Vec3>
 
 template <typename Real>
 std::vector<CapsuleContactForce> Engine<Real>::capsule_contacts() const {
+  if (chains_.empty()) return {};
+  return step_readback().capsule;
+}
+
+template <typename Real>
+std::vector<CapsuleContactForce> Engine<Real>::capsule_records(
+    std::vector<CapsulePoolEntry>& entries) {
   std::vector<CapsuleContactForce> out;
-  if (chains_.empty()) return out;
-  const DeviceControl control = read_control();
-  const std::uint32_t parity = control.capsule_parity;
-  const std::uint32_t used = control.capsule_used[parity];
-  std::vector<CapsulePoolEntry> entries(used);
-  executor_->download(entries.data(), constants_.capsules.pool[parity],
-                      used * sizeof(CapsulePoolEntry));
   // Pool places depend on thread timing; the reference's order is particle, chain, contact.
   std::sort(entries.begin(), entries.end(),
             [](const CapsulePoolEntry& a, const CapsulePoolEntry& b) {
@@ -953,7 +989,7 @@ std::vector<CapsuleContactForce> Engine<Real>::capsule_contacts() const {
               if (a.chain != b.chain) return a.chain < b.chain;
               return a.order < b.order;
             });
-  out.reserve(used);
+  out.reserve(entries.size());
   for (const CapsulePoolEntry& e : entries) {
     CapsuleContactForce r;
     r.chain = e.chain;
@@ -1057,6 +1093,153 @@ std::string Engine<Real>::capsule_alarm_message(const DeviceControl& control,
       particle, chain_name(worst_chain), worst_segment, worst, constants_.max_overlap_fraction);
 }
 
+namespace {
+constexpr std::size_t kBlockAlignment = 256;  ///< of each part of the motion and readback blocks
+std::size_t aligned(std::size_t bytes) {
+  return (bytes + kBlockAlignment - 1) / kBlockAlignment * kBlockAlignment;
+}
+}  // namespace
+
+template <typename Real>
+void Engine<Real>::setup_motion_block() {
+  if (meshes_.empty() && chains_.empty()) return;
+  std::size_t bytes = 0;
+  mesh_table_offset_ = bytes;
+  bytes += aligned(meshes_.size() * sizeof(DeviceMesh));
+  chain_table_offset_ = bytes;
+  bytes += aligned(chains_.size() * sizeof(DeviceCapsuleChain));
+  for (HostMesh& m : meshes_) {
+    m.state_offset = bytes;
+    bytes += aligned(m.state_size() * sizeof(Vec3));
+  }
+  for (HostChain& c : chains_) {
+    c.state_offset = bytes;
+    bytes += aligned(c.state_size() * sizeof(Vec3));
+  }
+  motion_bytes_ = bytes;
+  motion_device_ = allocate<std::byte>(bytes);
+  motion_host_ = static_cast<std::byte*>(executor_->allocate_host(bytes));
+  std::memset(motion_host_, 0, bytes);
+  for (std::size_t k = 0; k < meshes_.size(); ++k) {
+    HostMesh& m = meshes_[k];
+    const std::size_t vertices = m.positions.size();
+    const std::size_t triangles = m.triangles.size() / 3;
+    m.device_state = reinterpret_cast<Vec3*>(motion_device_ + m.state_offset);
+    m.staging = reinterpret_cast<Vec3*>(motion_host_ + m.state_offset);
+    DeviceMesh& d = device_meshes_[k];
+    d.positions = m.device_state;
+    d.velocities = m.device_state + vertices;
+    d.triangle_lower = m.device_state + 2 * vertices;
+    d.triangle_upper = m.device_state + 2 * vertices + triangles;
+  }
+  for (std::size_t k = 0; k < chains_.size(); ++k) {
+    HostChain& c = chains_[k];
+    const std::size_t nodes = c.positions.size();
+    const std::size_t segments = c.radii.size();
+    c.device_state = reinterpret_cast<Vec3*>(motion_device_ + c.state_offset);
+    c.staging = reinterpret_cast<Vec3*>(motion_host_ + c.state_offset);
+    DeviceCapsuleChain& d = device_chains_[k];
+    d.positions = c.device_state;
+    d.velocities = c.device_state + nodes;
+    d.angular_velocities = c.device_state + 2 * nodes;
+    d.segment_lower = c.device_state + 3 * nodes;
+    d.segment_upper = c.device_state + 3 * nodes + segments;
+  }
+  if (!meshes_.empty()) {
+    device_mesh_table_ = reinterpret_cast<DeviceMesh*>(motion_device_ + mesh_table_offset_);
+    constants_.meshes.meshes = device_mesh_table_;
+  }
+  if (!chains_.empty()) {
+    device_chain_table_ =
+        reinterpret_cast<DeviceCapsuleChain*>(motion_device_ + chain_table_offset_);
+    constants_.capsules.chains = device_chain_table_;
+  }
+  for (std::size_t k = 0; k < meshes_.size(); ++k) upload_mesh_state(k);
+  for (std::size_t k = 0; k < chains_.size(); ++k) upload_capsule_state(k);
+  flush_motion();
+}
+
+template <typename Real>
+void Engine<Real>::wait_for_motion_upload() {
+  if (!motion_in_flight_) return;
+  executor_->synchronize();
+  motion_in_flight_ = false;
+}
+
+template <typename Real>
+void Engine<Real>::flush_motion() {
+  if (!motion_dirty_) return;
+  executor_->upload_queued(motion_device_, motion_host_, motion_bytes_);
+  motion_dirty_ = false;
+  motion_in_flight_ = true;
+}
+
+template <typename Real>
+const typename Engine<Real>::StepReadback& Engine<Real>::step_readback() const {
+  if (readback_.complete) return readback_;
+  const DeviceControl control = current_control();
+  // Everything the coupled step reads, in queued copies into one page-locked block, one wait.
+  const std::size_t reduced_count = reduced_size(constants_.plane_count);
+  const DeviceBonds& bonds = constants_.bonds;
+  const std::size_t bond_count =
+      bonds.count != 0u ? static_cast<std::size_t>(bonds.block_count) * kBondTermCount : 0;
+  const std::uint32_t mesh_parity = control.mesh_parity;
+  const std::uint32_t capsule_parity = control.capsule_parity;
+  const std::size_t mesh_used = meshes_.empty() ? 0 : control.mesh_used[mesh_parity];
+  const std::size_t capsule_used = chains_.empty() ? 0 : control.capsule_used[capsule_parity];
+  const std::size_t bond_offset = aligned(reduced_count * sizeof(double));
+  const std::size_t mesh_offset = bond_offset + aligned(bond_count * sizeof(double));
+  const std::size_t capsule_offset = mesh_offset + aligned(mesh_used * sizeof(MeshPoolEntry));
+  const std::size_t bytes = capsule_offset + aligned(capsule_used * sizeof(CapsulePoolEntry));
+  if (bytes > readback_bytes_) {
+    executor_->synchronize();
+    executor_->release_host(readback_host_);
+    readback_host_ = nullptr;
+    readback_bytes_ = 0;
+    const std::size_t grown = bytes + bytes / 2;  // contact counts grow over a landing
+    readback_host_ = static_cast<std::byte*>(executor_->allocate_host(grown));
+    readback_bytes_ = grown;
+  }
+  executor_->reduce_queued(reinterpret_cast<double*>(readback_host_));
+  if (bond_count != 0) {
+    executor_->download_queued(readback_host_ + bond_offset, bonds.partial,
+                               bond_count * sizeof(double));
+  }
+  if (mesh_used != 0) {
+    executor_->download_queued(readback_host_ + mesh_offset, constants_.meshes.pool[mesh_parity],
+                               mesh_used * sizeof(MeshPoolEntry));
+  }
+  if (capsule_used != 0) {
+    executor_->download_queued(readback_host_ + capsule_offset,
+                               constants_.capsules.pool[capsule_parity],
+                               capsule_used * sizeof(CapsulePoolEntry));
+  }
+  executor_->synchronize();
+  const auto* sums = reinterpret_cast<const double*>(readback_host_);
+  readback_.reduced.assign(sums, sums + reduced_count);
+  readback_.bond_totals =
+      bond_count != 0
+          ? sum_bond_partials(reinterpret_cast<const double*>(readback_host_ + bond_offset),
+                              bonds.block_count)
+          : std::vector<double>(kBondTermCount, 0.0);
+  std::vector<MeshPoolEntry> mesh_entries(mesh_used);
+  if (mesh_used != 0) {
+    std::memcpy(mesh_entries.data(), readback_host_ + mesh_offset,
+                mesh_used * sizeof(MeshPoolEntry));
+  }
+  readback_.mesh = mesh_records(mesh_entries);
+  std::vector<CapsulePoolEntry> capsule_entries(capsule_used);
+  if (capsule_used != 0) {
+    std::memcpy(capsule_entries.data(), readback_host_ + capsule_offset,
+                capsule_used * sizeof(CapsulePoolEntry));
+  }
+  readback_.capsule = capsule_records(capsule_entries);
+  readback_.control = control;
+  readback_.has_control = true;
+  readback_.complete = true;
+  return readback_;
+}
+
 template <typename Real>
 std::vector<double> Engine<Real>::bond_totals() const {
   std::vector<double> out(kBondTermCount, 0.0);
@@ -1064,8 +1247,14 @@ std::vector<double> Engine<Real>::bond_totals() const {
   if (d.count == 0u) return out;
   std::vector<double> partial(static_cast<std::size_t>(d.block_count) * kBondTermCount);
   executor_->download(partial.data(), d.partial, partial.size() * sizeof(double));
-  for (std::size_t b = 0; b < d.block_count; ++b) {  // fixed order: deterministic
-    const double* p = partial.data() + b * kBondTermCount;
+  return sum_bond_partials(partial.data(), d.block_count);
+}
+
+template <typename Real>
+std::vector<double> Engine<Real>::sum_bond_partials(const double* partial, std::uint32_t blocks) {
+  std::vector<double> out(kBondTermCount, 0.0);
+  for (std::size_t b = 0; b < blocks; ++b) {  // fixed order: deterministic
+    const double* p = partial + b * kBondTermCount;
     out[kBondElastic] += p[kBondElastic];
     out[kBondReleased] += p[kBondReleased];
     out[kBondBroken] += p[kBondBroken];
@@ -1152,6 +1341,7 @@ DeviceControl Engine<Real>::read_control() const {
 
 template <typename Real>
 void Engine<Real>::write_control(const DeviceControl& control) {
+  forget_readback();
   executor_->upload(a_.control, &control, sizeof(DeviceControl));
 }
 
@@ -1175,6 +1365,8 @@ void Engine<Real>::advance(std::int64_t steps) {
   if (steps < 0) throw std::invalid_argument(fmt::format("advance: steps = {} < 0", steps));
   if (broken_) throw Error("the CUDA backend stopped earlier: " + broken_message_);
   if (steps == 0) return;
+  forget_readback();
+  flush_motion();
   const std::int64_t target = step_ + steps;
   std::int64_t fused_left = steps - 1;
   bool with_drift = true;
@@ -1200,8 +1392,13 @@ void Engine<Real>::advance(std::int64_t steps) {
       continue;
     }
     check_halt(control, false);
-    if (with_final) break;
+    if (with_final) {
+      readback_.control = control;  // the state after the last step (read_control waited)
+      readback_.has_control = true;
+      break;
+    }
   }
+  motion_in_flight_ = false;  // read_control() waited for the queued motion upload
   step_ = target;
 }
 
@@ -1393,7 +1590,7 @@ std::vector<double> Engine<Real>::reduced() const {
 
 template <typename Real>
 ParticleSnapshot Engine<Real>::read_particles() const {
-  const DeviceControl control = read_control();
+  const DeviceControl control = current_control();
   const std::size_t n = constants_.particle_count;
   const ParticleBuffer<Real>& s = a_.state[control.state_parity];
   const OrderedBuffer<Real>& o = a_.list[control.list_parity];
@@ -1435,7 +1632,8 @@ ParticleSnapshot Engine<Real>::read_particles() const {
 
 template <typename Real>
 EnergyReport Engine<Real>::energies() const {
-  const std::vector<double> r = reduced();
+  const StepReadback& readback = step_readback();
+  const std::vector<double>& r = readback.reduced;
   const double* acc = r.data();
   const double* now = r.data() + kAccumulatedTermCount;
   const double dt = constants_.time_step;
@@ -1458,7 +1656,7 @@ EnergyReport Engine<Real>::energies() const {
   e.boundary_damping_work =
       work(kBoundaryDampingRateSum, kBoundaryDampingRate, initial_rates_[4]);
   if (constants_.bonds.count != 0u) {
-    const std::vector<double> bonds = bond_totals();
+    const std::vector<double>& bonds = readback.bond_totals;
     e.bond_elastic = bonds[kBondElastic];
     e.bond_breakage_work = bonds[kBondReleased];
     e.broken_bonds = static_cast<std::int64_t>(std::llround(bonds[kBondBroken]));
@@ -1468,7 +1666,7 @@ EnergyReport Engine<Real>::energies() const {
 
 template <typename Real>
 std::vector<Vec3> Engine<Real>::plane_forces() const {
-  const std::vector<double> r = reduced();
+  const std::vector<double>& r = step_readback().reduced;
   std::vector<Vec3> forces(static_cast<std::size_t>(constants_.plane_count));
   const double* p = r.data() + kAccumulatedTermCount + kInstantTermCount;
   for (std::size_t k = 0; k < forces.size(); ++k) {
@@ -1479,12 +1677,13 @@ std::vector<Vec3> Engine<Real>::plane_forces() const {
 
 template <typename Real>
 ContactStatistics Engine<Real>::contact_statistics() const {
-  const std::vector<double> r = reduced();
+  const StepReadback& readback = step_readback();
+  const std::vector<double>& r = readback.reduced;
   const double* now = r.data() + kAccumulatedTermCount;
   ContactStatistics s;
   s.particle_contacts = static_cast<std::int64_t>(std::llround(now[kParticleContacts]));
   s.wall_contacts = static_cast<std::int64_t>(std::llround(now[kWallContacts]));
-  s.neighbour_rebuilds = read_control().rebuilds - rebuilds_at_setup_;
+  s.neighbour_rebuilds = readback.control.rebuilds - rebuilds_at_setup_;
   s.max_overlap_fraction = now[kMaxOverlapFraction];
   return s;
 }

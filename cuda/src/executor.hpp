@@ -37,6 +37,17 @@ class Executor {
   /// Bytes of device memory held now (0 on the host).
   virtual std::size_t bytes_allocated() const = 0;
 
+  // Host memory the executor copies from and to without staging (page-locked on the device, plain
+  // on the host), and queued copies with it: they return at once, in stream order with the
+  // kernels; the coupled step uses them to move all its small data in a few copies and one wait.
+  virtual void* allocate_host(std::size_t bytes) = 0;
+  virtual void release_host(void* pointer) noexcept = 0;
+  /// Queues a copy from allocate_host() memory; the source must stay unchanged until the next
+  /// synchronize() or download().
+  virtual void upload_queued(void* destination, const void* source, std::size_t bytes) = 0;
+  /// Queues a copy into allocate_host() memory; the bytes are there after synchronize().
+  virtual void download_queued(void* destination, const void* source, std::size_t bytes) = 0;
+
   /// Takes the kernel arguments (pointers, constants) for all later work; recorded graphs that
   /// hold older arguments are dropped.
   virtual void bind(const KernelArguments<Real>& arguments) = 0;
@@ -51,6 +62,8 @@ class Executor {
   virtual void steps(std::int64_t fused_steps, bool with_drift, bool with_final) = 0;
   /// Sums the block partials (deterministically) into `host_out` (reduced_size values).
   virtual void reduce(double* host_out) = 0;
+  /// As reduce(), queued: `host_out` (allocate_host() memory) holds the sums after synchronize().
+  virtual void reduce_queued(double* host_out) = 0;
   virtual void synchronize() = 0;
 };
 

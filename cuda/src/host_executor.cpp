@@ -46,6 +46,12 @@ class HostExecutor final : public Executor<Real> {
     if (bytes > 0) std::memmove(d, s, bytes);
   }
   std::size_t bytes_allocated() const override { return 0; }
+  void* allocate_host(std::size_t bytes) override { return allocate(bytes); }
+  void release_host(void* pointer) noexcept override { std::free(pointer); }
+  void upload_queued(void* d, const void* s, std::size_t bytes) override { upload(d, s, bytes); }
+  void download_queued(void* d, const void* s, std::size_t bytes) override {
+    download(d, s, bytes);
+  }
 
   void bind(const KernelArguments<Real>& arguments) override { a_ = arguments; }
 
@@ -137,6 +143,8 @@ class HostExecutor final : public Executor<Real> {
       }
     }
   }
+
+  void reduce_queued(double* out) override { reduce(out); }
 
   void synchronize() override {}
 
