@@ -299,8 +299,7 @@ int main(int argc, char** argv) {
     if (struts) {
       std::printf("| capsule_contacts() (device to host, sorted) | %.1f | %.0f (%.1f contacts mean, %zu max) |\n",
                   chain_contacts * per,
-                  static_cast<double>(chain_records) / steps *
-                      static_cast<double>(sizeof(touchdown::CapsuleContactForce)),
+                  static_cast<double>(chain_records) / steps * 192.0,  // CapsulePoolEntry
                   static_cast<double>(chain_records) / steps, max_chain_records);
       std::printf("| plane_forces(), mesh_contacts() again, energies() | %.1f | - |\n",
                   other_reads * per);
