@@ -1,5 +1,5 @@
-// Cost of one multibody step (Google Benchmark): a pendulum, the four-bar, and the lander with
-// spring or rigid secondary struts, in free flight and landing on the penalty ground through the
+// Cost of one multibody step (Google Benchmark): a pendulum, the four-bar, and the lander
+// (lander::build_lander_model's multibody system) with spring or rigid secondary struts, in free flight and landing on the penalty ground through the
 // coupling interface. Prints the table quoted in docs/verification/mbd.md:
 //   build/<dir>/bench/mbd/mbd_step_cost --benchmark_min_time=0.5
 
@@ -9,7 +9,6 @@
 
 #include "lander_ground.hpp"
 #include "mechanism_builders.hpp"
-#include "touchdown/mbd/lander_model.hpp"
 #include "touchdown/mbd/multibody_system.hpp"
 
 namespace touchdown::mbd {
@@ -72,25 +71,23 @@ void BM_FourBar(benchmark::State& state) {
 BENCHMARK(BM_FourBar);
 
 void BM_LanderLanding(benchmark::State& state) {
-  const auto struts = static_cast<SecondaryStruts>(state.range(0));
-  LanderParameters p;
-  p.secondary = struts;
-  p.velocity = {0.0, 0.0, -4.0};
-  MultibodySystem system(make_lander(p), MultibodySettings{1e-5});
-  const test::PenaltyGround ground;
+  const auto struts = static_cast<test::SecondaryStruts>(state.range(0));
+  const lander::LanderModel model = test::lunar_lander(struts, {0.0, 0.0, -4.0});
+  MultibodySystem system(model.multibody, MultibodySettings{1e-5});
+  const test::PenaltyGround ground(model);
   for (auto _ : state) {
-    test::step_on_ground(system, ground, struts);
+    test::step_on_ground(system, ground);
     if (system.time() > 0.3) {  // restart the landing so every sample includes contact
       state.PauseTiming();
-      system = MultibodySystem(make_lander(p), MultibodySettings{1e-5});
+      system = MultibodySystem(model.multibody, MultibodySettings{1e-5});
       state.ResumeTiming();
     }
   }
   report(state, system);
 }
 BENCHMARK(BM_LanderLanding)
-    ->Arg(static_cast<int>(SecondaryStruts::springs))
-    ->Arg(static_cast<int>(SecondaryStruts::rigid_distance));
+    ->Arg(static_cast<int>(test::SecondaryStruts::springs))
+    ->Arg(static_cast<int>(test::SecondaryStruts::rigid_distance));
 
 }  // namespace
 }  // namespace touchdown::mbd

@@ -5,8 +5,7 @@ add_library(touchdown_mbd
   joint_model.cpp
   constraint_solver.cpp
   force_elements.cpp
-  multibody_system.cpp
-  lander_model.cpp)
+  multibody_system.cpp)
 target_include_directories(touchdown_mbd PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(touchdown_mbd
   PUBLIC touchdown_interface

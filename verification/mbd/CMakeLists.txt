@@ -11,7 +11,11 @@ touchdown_add_test(NAME mbd_stability_tests SOURCES stability_test.cpp LIBS touc
 touchdown_add_test(NAME mbd_rigid_body_tests SOURCES rigid_body_test.cpp LIBS touchdown_mbd Eigen3::Eigen)
 touchdown_add_test(NAME mbd_force_element_tests SOURCES force_element_test.cpp LIBS touchdown_mbd)
 touchdown_add_test(NAME mbd_validation_tests SOURCES validation_test.cpp LIBS touchdown_mbd)
-touchdown_add_test(NAME mbd_lander_tests SOURCES lander_test.cpp LIBS touchdown_mbd)
+# The lander's multibody system comes from the lander library (tests may link both; the mbd
+# library itself does not depend on it).
+if(TARGET touchdown_lander)
+  touchdown_add_test(NAME mbd_lander_tests SOURCES lander_test.cpp LIBS touchdown_mbd touchdown_lander)
+endif()
 
 # The step-cost table (a benchmark, not a test) is bench/mbd/mbd_step_cost.
 

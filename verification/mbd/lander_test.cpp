@@ -1,6 +1,7 @@
-// The lander multibody model (lander_model.hpp) landing vertically on a frictionless penalty
-// ground through the coupling interface: joint bookkeeping with and without closed loops,
-// four-fold symmetry of the 4-0 landing, and the energy ledger.
+// The lander's multibody system (lander::build_lander_model, the builder every landing uses)
+// landing vertically on a frictionless penalty ground through the coupling interface: joint
+// bookkeeping with and without closed loops, four-fold symmetry of the 4-0 landing, and the energy
+// ledger.
 
 #include <gtest/gtest.h>
 
@@ -8,28 +9,26 @@
 #include <cstdio>
 
 #include "lander_ground.hpp"
-#include "touchdown/mbd/lander_model.hpp"
 #include "touchdown/mbd/multibody_system.hpp"
 
 namespace touchdown::mbd {
 namespace {
 
-LanderParameters lunar_vertical(SecondaryStruts struts) {
-  LanderParameters p;  // 1000 kg, lunar gravity
-  p.secondary = struts;
-  p.velocity = {0.0, 0.0, -4.0};  // the paper's lunar case
-  return p;
+using test::SecondaryStruts;
+
+lander::LanderModel lunar_vertical(SecondaryStruts struts) {
+  return test::lunar_lander(struts, {0.0, 0.0, -4.0});  // 1000 kg at the paper's lunar 4 m/s
 }
 
 TEST(LanderModel, JointsAndRanksWithSpringAndRigidSecondaryStruts) {
-  MultibodySystem springs(make_lander(lunar_vertical(SecondaryStruts::springs)),
+  MultibodySystem springs(lunar_vertical(SecondaryStruts::springs).multibody,
                           MultibodySettings{1e-5});
   EXPECT_EQ(springs.body_count(), 13u);
   EXPECT_EQ(springs.constraint_count(), 4 * (5 + 5 + 3));
   EXPECT_EQ(springs.constraint_rank(), 52);
   // Rigid struts close a loop per leg: the hinge's freedom is removed by either strut, so one of
   // the two distance rows of each leg is redundant.
-  MultibodySystem rigid(make_lander(lunar_vertical(SecondaryStruts::rigid_distance)),
+  MultibodySystem rigid(lunar_vertical(SecondaryStruts::rigid_distance).multibody,
                         MultibodySettings{1e-5});
   EXPECT_EQ(rigid.constraint_count(), 4 * (5 + 5 + 3 + 2));
   EXPECT_EQ(rigid.constraint_rank(), 56);
@@ -46,15 +45,16 @@ struct LandingResult {
 };
 
 LandingResult land(SecondaryStruts struts, double dt, double duration) {
-  MultibodySystem system(make_lander(lunar_vertical(struts)), MultibodySettings{dt});
-  const test::PenaltyGround ground;
+  const lander::LanderModel model = lunar_vertical(struts);
+  MultibodySystem system(model.multibody, MultibodySettings{dt});
+  const test::PenaltyGround ground(model);
   LandingResult r;
   const auto steps = static_cast<std::int64_t>(std::llround(duration / dt));
   for (std::int64_t i = 0; i < steps; ++i) {
-    test::step_on_ground(system, ground, struts);
+    test::step_on_ground(system, ground);
     double lo = 1e300, hi = -1e300;
     for (int leg = 0; leg < 4; ++leg) {
-      const double s = system.buffer_output(leg).stroke;
+      const double s = system.buffer_output(model.legs[static_cast<std::size_t>(leg)].buffer).stroke;
       lo = std::min(lo, s);
       hi = std::max(hi, s);
     }
@@ -65,8 +65,9 @@ LandingResult land(SecondaryStruts struts, double dt, double duration) {
     r.max_violation = std::max(r.max_violation, system.position_violation());
   }
   for (int leg = 0; leg < 4; ++leg) {
-    r.strokes[leg] = system.buffer_output(leg).crushed[0];
-    r.absorbed[leg] = system.buffer_output(leg).absorbed_energy;
+    const int buffer = model.legs[static_cast<std::size_t>(leg)].buffer;
+    r.strokes[leg] = system.buffer_output(buffer).crushed[0];
+    r.absorbed[leg] = system.buffer_output(buffer).absorbed_energy;
   }
   r.energy = system.energy();
   return r;
@@ -84,7 +85,9 @@ TEST(LanderModel, VerticalLandingLoadsTheFourLegsEquallyAndClosesTheLedger) {
         r.max_stroke_spread, r.max_lateral, r.energy.external_work, r.max_balance_error,
         r.max_violation);
     // Four-fold symmetry up to the legs' rotated coordinates' rounding and the projection
-    // tolerance (1e-11 per step): measured spreads 4e-10 m (strokes) and 1e-12 m (cabin axis).
+    // tolerance (1e-11 per step): measured at this dt spreads of 3.5e-10 m (spring struts) and
+    // 1.2e-9 m (rigid) in the strokes, 2e-12 m and 6e-12 m off the axis. The rounding grows with
+    // dt (2.6e-8 m strokes at dt = 4e-5, 9e-11 m at 1e-5): the bounds hold for dt = 2e-5.
     EXPECT_LT(r.max_stroke_spread, 1e-8);
     EXPECT_LT(r.max_lateral, 1e-9);
     for (int leg = 1; leg < 4; ++leg)
@@ -92,8 +95,10 @@ TEST(LanderModel, VerticalLandingLoadsTheFourLegsEquallyAndClosesTheLedger) {
     // The buffers crush (first stage only: 8 kJ cannot use up 4 x 5 kJ) ...
     EXPECT_GT(r.strokes[0], 0.01);
     EXPECT_LT(r.strokes[0], 0.1);
-    // ... and the ledger closes to the integrator's error (non-smooth contact and crush onsets,
-    // O(dt)): measured 0.055 J (spring struts) and 0.086 J (rigid) of 8 kJ at dt = 2e-5.
+    // ... and the ledger closes to the integrator's error: measured 0.093 J (spring struts) and
+    // 0.24 J (rigid) of 8 kJ at dt = 2e-5, falling about 4x per halving of dt (0.45 / 0.093 /
+    // 0.020 J and 0.90 / 0.24 / 0.050 J at dt = 4e-5 / 2e-5 / 1e-5), so 1e-4 of the impact
+    // energy (0.8 J) leaves 3x margin on the rigid variant.
     EXPECT_LT(r.max_balance_error, 1e-4 * kinetic0);
     EXPECT_LE(r.max_violation, MultibodySettings{}.constraint_tolerance);
   }
