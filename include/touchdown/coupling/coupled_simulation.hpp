@@ -206,12 +206,21 @@ class CoupledSimulation {
   void structure_node_forces(std::size_t s, std::vector<Vec3>& forces) const;
   void end_vertex_states();
   void place_meshes_at(int substep);
+  /// A structure's points at DEM step `substep` of a long step (k > 1; docs/theory/coupling.md
+  /// section 7): the rigid points r (velocities w) on their cubic Hermite path between the long
+  /// step's start (0) and end (1), the elastic offsets x - r linear between them (the chord's
+  /// velocity). Used for the structures' meshes and the capsule chains on their beam nodes.
+  void rigid_elastic_path(int substep, const std::vector<Vec3>& r0, const std::vector<Vec3>& w0,
+                          const std::vector<Vec3>& r1, const std::vector<Vec3>& w1,
+                          const std::vector<Vec3>& x0, const std::vector<Vec3>& x1,
+                          std::vector<Vec3>& positions, std::vector<Vec3>& velocities) const;
   void linearise_structure_contacts(std::size_t s);
   double given_mesh_power(bool rigid_field) const;
   // Capsule chains (capsule parts of the loop, coupled_capsules.cpp).
   void validate_capsules(const Scene& soil_scene) const;
   CapsuleNodeStates capsule_states_now(std::size_t k) const;
   CapsuleNodeStates capsule_states_end(std::size_t k) const;
+  CapsuleNodeStates capsule_rigid_states(std::size_t k) const;
   void start_capsule_states();
   void place_capsules_at(int substep);
   void read_capsule_contacts();
@@ -275,6 +284,9 @@ class CoupledSimulation {
   std::vector<CapsuleContactForce> capsule_contacts_;  ///< of the last step
   std::vector<BodyLoad> capsule_loads_;
   std::vector<CapsuleNodeStates> capsule_start_, capsule_end_, capsule_given_;
+  /// Per chain on a structure at k > 1: its nodes' rigid points and rigid-field velocities at the
+  /// long step's start and end (angular velocities unused), for rigid_elastic_path.
+  std::vector<CapsuleNodeStates> capsule_start_rigid_, capsule_end_rigid_;
   // Scratch.
   std::vector<Vec3> positions_, velocities_;
 };
