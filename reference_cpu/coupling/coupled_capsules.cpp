@@ -140,22 +140,65 @@ CapsuleNodeStates CoupledSimulation::capsule_states_end(std::size_t k) const {
   return out;
 }
 
+CapsuleNodeStates CoupledSimulation::capsule_rigid_states(std::size_t k) const {
+  // The rigid points of a structure's chain nodes (the body's pose now, no elastic displacement)
+  // and their rigid-field velocities, as the meshes' (end_vertex_states()).
+  const BodyCapsuleChain& c = capsules_[k];
+  const FlexibleStructure& st = structures_[static_cast<std::size_t>(c.structure)];
+  const BodyPose p = pose(st.description().body);
+  CapsuleNodeStates out;
+  for (const fem::Index n : c.structure_nodes) {
+    const Vec3 r = st.rigid_position(p, static_cast<std::size_t>(n));
+    out.positions.push_back(r);
+    out.velocities.push_back(p.velocity + cross(p.angular_velocity, r - p.position));
+  }
+  return out;
+}
+
 void CoupledSimulation::start_capsule_states() {
   capsule_start_.resize(capsules_.size());
-  for (std::size_t k = 0; k < capsules_.size(); ++k) capsule_start_[k] = capsule_states_now(k);
+  capsule_start_rigid_.resize(capsules_.size());
+  for (std::size_t k = 0; k < capsules_.size(); ++k) {
+    capsule_start_[k] = capsule_states_now(k);
+    if (capsules_[k].structure >= 0) capsule_start_rigid_[k] = capsule_rigid_states(k);
+  }
 }
 
 void CoupledSimulation::place_capsules_at(int substep) {
   if (capsules_.empty()) return;
   if (substep == 1) {  // the end states, once per long step (end_vertex_states() is done)
     capsule_end_.resize(capsules_.size());
-    for (std::size_t k = 0; k < capsules_.size(); ++k) capsule_end_[k] = capsule_states_end(k);
+    capsule_end_rigid_.resize(capsules_.size());
+    for (std::size_t k = 0; k < capsules_.size(); ++k) {
+      capsule_end_[k] = capsule_states_end(k);
+      if (multi_rate_ > 1 && capsules_[k].structure >= 0) {
+        capsule_end_rigid_[k] = capsule_rigid_states(k);
+      }
+    }
   }
   for (std::size_t k = 0; k < capsules_.size(); ++k) {
     if (substep == multi_rate_) {
       capsule_given_[k] = capsule_end_[k];
+    } else if (capsules_[k].structure >= 0) {
+      // A chain on a structure's beam nodes: the meshes' path (place_meshes_at, section 7), the
+      // rigid part on the Hermite path of the nodes' rigid points and the elastic part linear;
+      // a Hermite path of the node states swings the tube through the soil with the unresolved
+      // modes' alternating velocities. Angular velocities linear (the trial gives the start's).
+      const double s = static_cast<double>(substep) / multi_rate_;
+      const CapsuleNodeStates& a = capsule_start_[k];
+      const CapsuleNodeStates& b = capsule_end_[k];
+      CapsuleNodeStates& g = capsule_given_[k];
+      rigid_elastic_path(substep, capsule_start_rigid_[k].positions,
+                         capsule_start_rigid_[k].velocities, capsule_end_rigid_[k].positions,
+                         capsule_end_rigid_[k].velocities, a.positions, b.positions, g.positions,
+                         g.velocities);
+      g.angular_velocities.resize(a.angular_velocities.size());
+      for (std::size_t i = 0; i < a.angular_velocities.size(); ++i) {
+        g.angular_velocities[i] = (1.0 - s) * a.angular_velocities[i] + s * b.angular_velocities[i];
+      }
     } else {
-      // The meshes' cubic Hermite path (place_meshes_at) for the nodes; angular velocities linear.
+      // A rigid chain: the rigid meshes' cubic Hermite path (place_meshes_at) for the nodes;
+      // angular velocities linear.
       const double s = static_cast<double>(substep) / multi_rate_;
       const double h = dt_ * multi_rate_;
       const double h00 = (2.0 * s - 3.0) * s * s + 1.0, h10 = ((s - 2.0) * s + 1.0) * s;

@@ -461,27 +461,10 @@ void CoupledSimulation::place_meshes_at(int substep) {
       // trapezoidal rule's velocities of the unresolved modes (they alternate in sign from step
       // to step), swings the mesh through the soil inside the step, and the soil dissipates
       // energy that the structure, which feels only the mean force, never gives.
-      const double s = static_cast<double>(substep) / multi_rate_;
-      const double h = dt_ * multi_rate_;
-      const double h00 = (2.0 * s - 3.0) * s * s + 1.0, h10 = ((s - 2.0) * s + 1.0) * s;
-      const double h01 = (3.0 - 2.0 * s) * s * s, h11 = (s - 1.0) * s * s;
-      const double d00 = 6.0 * s * (s - 1.0), d10 = (3.0 * s - 4.0) * s + 1.0;
-      const double d01 = -d00, d11 = (3.0 * s - 2.0) * s;
-      const std::vector<Vec3>& r0 = start_rigid_positions_[k];
-      const std::vector<Vec3>& w0 = start_rigid_velocities_[k];
-      const std::vector<Vec3>& r1 = end_rigid_positions_[k];
-      const std::vector<Vec3>& w1 = end_rigid_velocities_[k];
-      const std::vector<Vec3>& x0 = start_positions_[k];
       const std::vector<Vec3>& x1 = end_positions_[k];
-      positions_.resize(x0.size());
-      velocities_.resize(x0.size());
-      for (std::size_t i = 0; i < x0.size(); ++i) {
-        const Vec3 e0 = x0[i] - r0[i], e1 = x1[i] - r1[i];
-        positions_[i] = h00 * r0[i] + (h10 * h) * w0[i] + h01 * r1[i] + (h11 * h) * w1[i] +
-                        (1.0 - s) * e0 + s * e1;
-        velocities_[i] = (d00 / h) * r0[i] + d10 * w0[i] + (d01 / h) * r1[i] + d11 * w1[i] +
-                         (1.0 / h) * (e1 - e0);
-      }
+      rigid_elastic_path(substep, start_rigid_positions_[k], start_rigid_velocities_[k],
+                         end_rigid_positions_[k], end_rigid_velocities_[k], start_positions_[k], x1,
+                         positions_, velocities_);
       if (substep == multi_rate_) {
         positions_ = x1;
         velocities_ = end_velocities_[k];
@@ -516,6 +499,29 @@ void CoupledSimulation::place_meshes_at(int substep) {
     given_velocities_[k] = velocities_;
   }
   place_capsules_at(substep);
+}
+
+void CoupledSimulation::rigid_elastic_path(int substep, const std::vector<Vec3>& r0,
+                                           const std::vector<Vec3>& w0, const std::vector<Vec3>& r1,
+                                           const std::vector<Vec3>& w1, const std::vector<Vec3>& x0,
+                                           const std::vector<Vec3>& x1,
+                                           std::vector<Vec3>& positions,
+                                           std::vector<Vec3>& velocities) const {
+  const double s = static_cast<double>(substep) / multi_rate_;
+  const double h = dt_ * multi_rate_;
+  const double h00 = (2.0 * s - 3.0) * s * s + 1.0, h10 = ((s - 2.0) * s + 1.0) * s;
+  const double h01 = (3.0 - 2.0 * s) * s * s, h11 = (s - 1.0) * s * s;
+  const double d00 = 6.0 * s * (s - 1.0), d10 = (3.0 * s - 4.0) * s + 1.0;
+  const double d01 = -d00, d11 = (3.0 * s - 2.0) * s;
+  positions.resize(x0.size());
+  velocities.resize(x0.size());
+  for (std::size_t i = 0; i < x0.size(); ++i) {
+    const Vec3 e0 = x0[i] - r0[i], e1 = x1[i] - r1[i];
+    positions[i] = h00 * r0[i] + (h10 * h) * w0[i] + h01 * r1[i] + (h11 * h) * w1[i] +
+                   (1.0 - s) * e0 + s * e1;
+    velocities[i] = (d00 / h) * r0[i] + d10 * w0[i] + (d01 / h) * r1[i] + d11 * w1[i] +
+                    (1.0 / h) * (e1 - e0);
+  }
 }
 
 double CoupledSimulation::given_mesh_power(bool rigid_field) const {

@@ -389,10 +389,13 @@ Scene patches_with_spheres_under_a_strut(const lander::LanderModel& model) {
   return s;
 }
 
-void land_with_strut_contact(lander::LanderFidelity fidelity, double duration) {
-  const lander::LanderModel model = strut_test_lander(fidelity);
+void land_with_strut_contact(lander::LanderFidelity fidelity, double duration,
+                             int multi_rate = 1, double step_factor = 1.0) {
+  lander::LanderModel model = strut_test_lander(fidelity);
+  model.description.multi_rate_steps = multi_rate;
   ASSERT_EQ(model.capsules.size(), 16u);
-  const Scene soil = patches_with_spheres_under_a_strut(model);
+  Scene soil = patches_with_spheres_under_a_strut(model);
+  soil.time.step *= step_factor;
   BackendOptions serial;
   serial.threads = 1;
   coupling::LanderLanding landing(soil, model, 1, BackendKind::cpu, serial);
@@ -400,19 +403,19 @@ void land_with_strut_contact(lander::LanderFidelity fidelity, double duration) {
   const Vec3 p0 = sim.linear_momentum();
   double momentum = 0.0;
   std::array<double, 4> peak_strut{};
-  const auto steps = static_cast<std::int64_t>(duration / soil.time.step);
-  for (std::int64_t n = 0; n < steps; ++n) {
-    landing.advance(1);
+  const auto long_steps = static_cast<std::int64_t>(duration / soil.time.step) / multi_rate;
+  for (std::int64_t n = 0; n < long_steps; ++n) {
+    landing.advance(multi_rate);
     momentum = std::max(momentum, norm(sim.linear_momentum() - p0 - sim.external_impulse()));
     for (std::size_t k = 0; k < 4; ++k) {
       peak_strut[k] = std::max(peak_strut[k], norm(landing.last().strut_force[k]));
     }
   }
   const coupling::LandingSummary& s = landing.summary();
-  std::printf("%s: %zu capsule chains; strut contacts up to %zu; peak strut force per leg %.1f "
-              "%.1f %.1f %.1f N; peak leg (footpad) force %.0f N; max closure %.2e; momentum "
-              "residual %.2e N s\n",
-              lander::to_string(fidelity), sim.capsule_count(), s.max_strut_contacts,
+  std::printf("%s, k = %d: %zu capsule chains; strut contacts up to %zu; peak strut force per "
+              "leg %.1f %.1f %.1f %.1f N; peak leg (footpad) force %.0f N; max closure %.2e; "
+              "momentum residual %.2e N s\n",
+              lander::to_string(fidelity), multi_rate, sim.capsule_count(), s.max_strut_contacts,
               peak_strut[0], peak_strut[1], peak_strut[2], peak_strut[3], s.peak_leg_force[0],
               s.max_closure_error, momentum);
   EXPECT_GT(s.max_strut_contacts, 0u);
@@ -430,6 +433,19 @@ TEST(StrutContact, BufferedLanderStrutTouchesSpheresWithTheLedgerClosed) {
 
 TEST(StrutContact, FlexibleLanderStrutFollowsItsBeamsWithTheLedgerClosed) {
   land_with_strut_contact(lander::LanderFidelity::flexible, 0.04);
+}
+
+TEST(StrutContact, FlexibleLanderStrutKeepsItsLedgerAtFourAndEightDemStepsPerLongStep) {
+  // Multi-rate at the flexible level (docs/theory/coupling.md section 7): the chains on the
+  // beam nodes move as the dishes' meshes, the rigid part on its Hermite path and the elastic
+  // part linear in the long step. The ledger bound inside land_with_strut_contact, 1e-3, is the
+  // single-rate one (as LanderMultiRateLanding's FlexibleLandingLedgerClosesAtFourAndEight...):
+  // the long step adds no energy error of its own beyond the DEM's impact error. The DEM step
+  // is halved (5.8e-5 s) so that k = 8 (h = 4.6e-4 s) stays inside the engaged honeycomb's
+  // stable step (8.5e-4 s; at the full step k = 8 blows up in the multibody system).
+  for (const int k : {4, 8}) {
+    land_with_strut_contact(lander::LanderFidelity::flexible, 0.04, k, 0.5);
+  }
 }
 
 TEST(StrutContact, StrutContactsOffBuildsNoCapsules) {
