@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -136,6 +137,10 @@ std::vector<io::HistoryColumn> landing_columns() {
                      {"ledger_closure_error", "1"},
                      {"coupled_closure_error", "1"},
                      {"mesh_contacts", "1"}});
+  // The soil's force on each leg's struts (capsule chains, lander.strut_contacts; not in the
+  // leg forces above), their sum and the struts' contact count (zeros without strut contacts).
+  for (int k = 0; k < 4; ++k) c.push_back({fmt::format("strut{}_force", k), "N"});
+  c.insert(c.end(), {{"total_strut_force", "N"}, {"strut_contacts", "1"}});
   return c;
 }
 
@@ -158,6 +163,8 @@ std::vector<double> landing_row(const coupling::LanderLanding& landing, const Ve
                      e.translational_kinetic + e.rotational_kinetic, l.soil_dissipated,
                      l.closure_error(), s.closure_error,
                      static_cast<double>(soil.mesh_contacts().size())});
+  for (const Vec3& f : s.strut_force) r.push_back(norm(f));
+  r.insert(r.end(), {norm(s.total_strut_force), static_cast<double>(s.strut_contacts)});
   return r;
 }
 
@@ -179,7 +186,15 @@ std::vector<io::LandingValue> ledger_values(const coupling::LandingEnergies& l) 
           {"buffer_crush_work", l.buffer_crush_work, "J"}};
 }
 
-std::vector<io::LandingValue> summary_values(const coupling::LandingSummary& s, double wall) {
+/// Largest |strut force| per leg over the samples (every multibody step), N.
+using StrutPeaks = std::array<double, 4>;
+
+void update_strut_peaks(const coupling::LandingSample& s, StrutPeaks& peaks) {
+  for (std::size_t k = 0; k < peaks.size(); ++k) peaks[k] = std::max(peaks[k], norm(s.strut_force[k]));
+}
+
+std::vector<io::LandingValue> summary_values(const coupling::LandingSummary& s,
+                                             const StrutPeaks& strut_peaks, double wall) {
   std::vector<io::LandingValue> v;
   for (int k = 0; k < 4; ++k) {
     v.push_back({fmt::format("peak_leg{}_force", k), s.peak_leg_force[k], "N"});
@@ -195,6 +210,11 @@ std::vector<io::LandingValue> summary_values(const coupling::LandingSummary& s, 
   for (int k = 0; k < 4; ++k) {
     v.push_back({fmt::format("max_buffer{}_stroke", k), s.max_buffer_stroke[k], "m"});
   }
+  for (std::size_t k = 0; k < 4; ++k) {
+    v.push_back({fmt::format("peak_strut{}_force", k), strut_peaks[k], "N"});
+  }
+  v.push_back({"peak_total_strut_force", s.peak_total_strut_force, "N"});
+  v.push_back({"max_strut_contacts", static_cast<double>(s.max_strut_contacts), "1"});
   v.push_back({"max_coupled_closure_error", s.max_closure_error, "1"});
   v.push_back({"wall_seconds", wall, "s"});
   return v;
@@ -323,6 +343,8 @@ int command_run_landing(const RunOptions& options, const io::SceneFile& scene) {
   double output_seconds = 0.0;  // writing frames (particles, meshes), rows and the sidecar
   std::optional<BlowUpDiagnosis> diagnosis;
   std::int64_t frames = 0, rows = 0;
+  StrutPeaks strut_peaks{};
+  update_strut_peaks(landing->last(), strut_peaks);
   try {
     io::RunWriter writer(paths, metadata, scene.output.fields, io::history_columns(scene));
     io::LandingWriter landing_writer(
@@ -390,12 +412,13 @@ int command_run_landing(const RunOptions& options, const io::SceneFile& scene) {
         break;
       }
       step += k;
+      update_strut_peaks(landing->last(), strut_peaks);
       write(false);
     }
     progress.finish();
     write(true);  // whatever ended the run, its last state is in both files
     wall = seconds_since(start);
-    landing_writer.write_group("summary", summary_values(landing->summary(), wall));
+    landing_writer.write_group("summary", summary_values(landing->summary(), strut_peaks, wall));
     landing_writer.write_group(
         "ledger", ledger_values(landing->summary().ledger),
         {{"instant", coupling::to_string(landing->summary().ledger_instant)}});
@@ -441,6 +464,10 @@ int command_run_landing(const RunOptions& options, const io::SceneFile& scene) {
              s.peak_leg_force_time[2], s.peak_leg_force_time[3]);
   fmt::print("  peak total force {:.2f} kN at {:.4f} s\n", 1e-3 * s.peak_total_force,
              s.peak_total_force_time);
+  fmt::print("  peak strut force {:.1f} {:.1f} {:.1f} {:.1f} N per leg, {:.1f} N total, {} "
+             "contacts at most\n",
+             strut_peaks[0], strut_peaks[1], strut_peaks[2], strut_peaks[3],
+             s.peak_total_strut_force, s.max_strut_contacts);
   fmt::print("  impact depth     {:.1f} mm max, {:.1f} mm at the end (centre of mass, after first "
              "contact)\n",
              1e3 * s.max_impact_depth, 1e3 * landing->last().impact_depth);

@@ -14,7 +14,7 @@ from touchdown.reader import RunFileError
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
-def landing_columns():
+def landing_columns(struts: bool = True):
     c = [("time", "s"), ("step", "1")]
     c += [(f"leg{k}_force", "N") for k in range(4)] + [(f"leg{k}_force_up", "N") for k in range(4)]
     c += [("total_force", "N"), ("total_force_up", "N"), ("cabin_vx", "m/s"), ("cabin_vy", "m/s"),
@@ -26,14 +26,20 @@ def landing_columns():
                              "E2_lander_mechanical", "E3_buffers", "E4_soil", "E4_soil_measured",
                              "soil_mechanical_energy", "soil_kinetic_energy", "soil_dissipated"]]
     c += [("ledger_closure_error", "1"), ("coupled_closure_error", "1"), ("mesh_contacts", "1")]
+    if struts:
+        c += [(f"strut{k}_force", "N") for k in range(4)]
+        c += [("total_strut_force", "N"), ("strut_contacts", "1")]
     return c
 
 
-def write_landing(path: Path, rows: int = 50) -> None:
-    """A half-sine impact of 10 ms per leg (leg k peaking at 10 (k + 1) kN) and a ledger."""
+def write_landing(path: Path, rows: int = 50, struts: bool = True) -> None:
+    """A half-sine impact of 10 ms per leg (leg k peaking at 10 (k + 1) kN) and a ledger; with
+    `struts`, leg 1's struts touch (a 2 kN half-sine over 5-15 ms) and the summary has the peaks
+    per leg (without: a file written before the struts' columns)."""
+    columns = landing_columns(struts)
     t = np.linspace(0.0, 0.02, rows)
     pulse = np.where(t < 0.01, np.sin(np.pi * t / 0.01), 0.0)
-    values = {name: np.zeros(rows) for name, _ in landing_columns()}
+    values = {name: np.zeros(rows) for name, _ in columns}
     values["time"] = t
     values["step"] = np.arange(rows, dtype=float)
     for k in range(4):
@@ -42,6 +48,11 @@ def write_landing(path: Path, rows: int = 50) -> None:
     values["total_force"] = sum(values[f"leg{k}_force"] for k in range(4))
     values["E4_soil"] = 1000.0 * t / 0.02
     values["E4_soil_measured"] = values["E4_soil"]
+    if struts:
+        strut = np.where((t > 0.005) & (t < 0.015), np.sin(np.pi * (t - 0.005) / 0.01), 0.0)
+        values["strut1_force"] = 2e3 * strut
+        values["total_strut_force"] = values["strut1_force"]
+        values["strut_contacts"] = np.where(strut > 0.0, 3.0, 0.0)
     string = h5py.string_dtype()
     with h5py.File(path, "w") as f:
         f.attrs["format"] = "touchdown-landing"
@@ -51,12 +62,17 @@ def write_landing(path: Path, rows: int = 50) -> None:
                            ("landing_mode", "4-0"), ("status", "completed")]:
             m.attrs.create(key, value, dtype=string)
         g = f.create_group("time_series")
-        g.attrs.create("columns", [n for n, _ in landing_columns()], dtype=string)
-        for name, unit in landing_columns():
+        g.attrs.create("columns", [n for n, _ in columns], dtype=string)
+        for name, unit in columns:
             d = g.create_dataset(name, data=values[name], maxshape=(None,), chunks=True)
             d.attrs.create("unit", unit, dtype=string)
         s = f.create_group("summary")
         s.attrs["peak_total_force"] = float(values["total_force"].max()) if rows else 0.0
+        if struts and rows:
+            for k in range(4):
+                s.attrs[f"peak_strut{k}_force"] = float(values[f"strut{k}_force"].max())
+            s.attrs["peak_total_strut_force"] = float(values["total_strut_force"].max())
+            s.attrs["max_strut_contacts"] = float(values["strut_contacts"].max())
         ledger = f.create_group("ledger")
         for key, value in [("time", 0.005), ("E0", 1000.0), ("E1", 0.0), ("E2", 600.0),
                            ("E3", 0.0), ("E4", 400.0), ("E4_over_E0", 0.4), ("E4_measured", 400.0),
@@ -82,6 +98,36 @@ def test_landing_reader_gives_series_summary_and_ledger(landing_file):
     assert landing.metadata["ledger_instant"] == "max_total_force"
     assert landing.summary["peak_total_force"] == pytest.approx(landing.series["total_force"].max())
     assert landing.ledger_final == {}
+
+
+def test_landing_reader_gives_the_strut_forces_per_leg(landing_file):
+    landing = Landing(landing_file)
+    assert landing.has_struts
+    forces = landing.strut_forces()
+    assert forces.shape == (4, 50)
+    assert landing.units["strut1_force"] == "N"
+    assert landing.units["total_strut_force"] == "N"
+    assert landing.units["strut_contacts"] == "1"
+    # Only leg 1's struts touch; the summary's peaks per leg are the file's.
+    assert np.all(forces[[0, 2, 3]] == 0.0)
+    assert forces[1].max() > 1e3
+    assert landing.peak_strut_forces() == pytest.approx([0.0, forces[1].max(), 0.0, 0.0])
+    assert landing.summary["peak_total_strut_force"] == pytest.approx(forces[1].max())
+    assert landing.summary["max_strut_contacts"] == 3.0
+
+
+def test_a_landing_file_without_strut_columns_still_reads_and_plots(tmp_path):
+    # Files written before the struts' columns (the same format version 1): the reader finds
+    # columns by name, so nothing breaks; the strut forces read as zeros.
+    path = tmp_path / "old_landing.h5"
+    write_landing(path, struts=False)
+    landing = Landing(path)
+    assert not landing.has_struts
+    assert "strut0_force" not in landing.series
+    assert landing.strut_forces().shape == (4, 50)
+    assert np.all(landing.strut_forces() == 0.0)
+    assert np.all(landing.peak_strut_forces() == 0.0)
+    assert main([str(path), "-o", str(tmp_path / "plots")]) == 0
 
 
 def test_plot_of_a_landing_file_writes_force_kinematics_and_ledger(landing_file, tmp_path, capsys):

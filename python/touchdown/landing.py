@@ -7,7 +7,7 @@ several instants (the paper's Fig. 13).
 
     from touchdown.landing import Landing
     landing = Landing("runs/lunar_quick/lunar_quick_landing.h5")
-    landing.series["leg0_force"], landing.ledger["E4_over_E0"]
+    landing.series["leg0_force"], landing.ledger["E4_over_E0"], landing.strut_forces()
 """
 
 from __future__ import annotations
@@ -95,6 +95,31 @@ class Landing:
         """(4, rows) magnitudes of the soil force on each footpad, N."""
         return np.array([self.series[f"leg{k}_force"] for k in range(LEGS)])
 
+    @property
+    def has_struts(self) -> bool:
+        """True when the file has the struts' columns (strut{k}_force, total_strut_force,
+        strut_contacts; files written before them, same format version, lack them)."""
+        return all(f"strut{k}_force" in self.series for k in range(LEGS))
+
+    def strut_forces(self) -> np.ndarray:
+        """(4, rows) magnitudes of the soil force on each leg's struts (capsule chains; not in
+        leg_forces()), N; zeros for a file without the struts' columns."""
+        rows = self.series["time"].size
+        return np.array([self.series.get(f"strut{k}_force", np.zeros(rows)) for k in range(LEGS)])
+
+    def peak_strut_forces(self) -> np.ndarray:
+        """(4,) largest strut force per leg over the run: /summary's peak_strut{k}_force (every
+        multibody step), else the series' maximum (its rows only), else zeros."""
+        out = np.zeros(LEGS)
+        forces = self.strut_forces()
+        for k in range(LEGS):
+            key = f"peak_strut{k}_force"
+            if key in self.summary:
+                out[k] = self.summary[key]
+            elif forces.shape[1] > 0:
+                out[k] = float(forces[k].max())
+        return out
+
 
 def _save(figure, path: Path, written: List[Path]) -> None:
     figure.tight_layout()
@@ -116,6 +141,10 @@ def plot_forces(landing: Landing, path: Path, written: List[Path]) -> None:
     figure, (legs, total) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
     for k, force in enumerate(landing.leg_forces()):
         legs.plot(t, 1e-3 * force, label=f"leg {k + 1}")
+    struts = landing.strut_forces()
+    for k, force in enumerate(struts):
+        if np.any(force > 0.0):  # the struts that touched the soil (not in the leg forces)
+            legs.plot(t, 1e-3 * force, linestyle="--", color=f"C{k}", label=f"leg {k + 1} struts")
     legs.set_ylabel("leg impact force (kN)")
     legs.legend(loc="best", fontsize="small")
     legs.grid(True, alpha=0.3)

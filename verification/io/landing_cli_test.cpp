@@ -13,6 +13,7 @@
 #include <map>
 #include <sstream>
 #include <thread>
+#include <vector>
 
 #include "lander_scene_text.hpp"
 #include "touchdown/cuda_backend.hpp"
@@ -58,6 +59,25 @@ std::map<std::string, double> read_ledger(const std::filesystem::path& path) {
       out[group + "." + quantity] = std::stod(value);
     } catch (...) {
       // a label (e.g. ledger.instant)
+    }
+  }
+  return out;
+}
+
+/// The landing CSV's columns by name (header row, then numbers).
+std::map<std::string, std::vector<double>> read_series(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  std::map<std::string, std::vector<double>> out;
+  while (std::getline(in, line)) {
+    std::stringstream row(line);
+    std::string value;
+    for (std::size_t c = 0; c < names.size() && std::getline(row, value, ','); ++c) {
+      out[names[c]].push_back(std::stod(value));
     }
   }
   return out;
@@ -123,6 +143,36 @@ TEST(LandingCli, RunWritesParticlesLandingSeriesAndLedger) {
   std::ifstream printed(folder.path() / "stdout.txt");
   const std::string summary((std::istreambuf_iterator<char>(printed)), std::istreambuf_iterator<char>());
   EXPECT_NE(summary.find("wall time by phase"), std::string::npos) << summary;
+  EXPECT_NE(summary.find("peak strut force"), std::string::npos) << summary;
+  // The struts' columns (lander.strut_contacts, on by default): per leg, total and contact count,
+  // as many rows as the others; the summary's peaks are over every multibody step, the rows a
+  // subset of those, so each column's largest value is at most its peak (equal where the peak
+  // falls on a written row); the total's magnitude is at most the sum of the legs'.
+  const auto series = read_series(out / "landing_landing.csv");
+  const std::size_t rows = series.at("time").size();
+  double sum_of_peaks = 0.0;
+  for (int k = 0; k < 4; ++k) {
+    const std::vector<double>& f = series.at(fmt::format("strut{}_force", k));
+    ASSERT_EQ(f.size(), rows) << k;
+    const double peak = ledger.at(fmt::format("summary.peak_strut{}_force", k));
+    EXPECT_GE(peak, 0.0) << k;
+    EXPECT_LE(*std::max_element(f.begin(), f.end()), peak * (1.0 + 1e-9)) << k;  // CSV's 10 digits
+    sum_of_peaks += peak;
+  }
+  const std::vector<double>& total_strut = series.at("total_strut_force");
+  const std::vector<double>& contacts = series.at("strut_contacts");
+  ASSERT_EQ(total_strut.size(), rows);
+  ASSERT_EQ(contacts.size(), rows);
+  EXPECT_LE(*std::max_element(total_strut.begin(), total_strut.end()),
+            ledger.at("summary.peak_total_strut_force") * (1.0 + 1e-9));
+  EXPECT_LE(ledger.at("summary.peak_total_strut_force"), sum_of_peaks * (1.0 + 1e-12) + 1e-12);
+  EXPECT_LE(*std::max_element(contacts.begin(), contacts.end()),
+            ledger.at("summary.max_strut_contacts"));
+  for (std::size_t r = 0; r < rows; ++r) {
+    if (contacts[r] == 0.0) {
+      EXPECT_EQ(total_strut[r], 0.0) << "row " << r;  // no contact, no force
+    }
+  }
 }
 
 TEST(LandingCli, SigintStopsTheLandingWithReadableOutput) {

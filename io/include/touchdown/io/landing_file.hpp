@@ -13,6 +13,11 @@
 ///     /ledger           attrs: E0..E4, E4/E0, the soil-side measurement, closure and the
 ///                       instant (closed runs); /ledger_final the same at the last step
 ///
+/// Columns may be added within version 1 (the struts' strut{k}_force, total_strut_force and
+/// strut_contacts and the summary's peak_strut{k}_force were): readers find a column by name in
+/// /time_series's `columns` (and the CSV's header), never by position; a renamed or removed
+/// column or a changed layout raises format_version.
+///
 /// Every row is flushed as it is written (a killed run keeps its rows), the summary and the
 /// ledgers are written when the run ends (completed, interrupted or blown up).
 
