@@ -64,10 +64,16 @@ void add_capsule_beam_loads(const std::vector<CapsuleContactForce>& contacts,
     const Eigen::Vector3d axis_point = xa + c.axis_parameter * (xb - xa);
     const Eigen::Vector3d lever = rt * to_eigen(c.point - c.axis_point);
     const Eigen::Vector3d force = rt * to_eigen(c.force);
-    // The projection lies on the element to round-off (t in [0, 1]): 1e-9 of its length.
-    fem::add_beam_point_force(model, element, axis_point + lever, force, dof,
+    // The lever's part along the undeformed axis (an end-cap contact's point lies beyond the end
+    // node; a bent element's lever is not across the undeformed axis) would move the point of
+    // action off the element: the force acts at the axis point plus the lever's cross-axis part,
+    // and the along-axis part's moment joins the couple.
+    const Eigen::Vector3d axis_unit = (xb - xa).normalized();
+    const Eigen::Vector3d lever_along = axis_unit.dot(lever) * axis_unit;
+    // The projection then lies on the element to round-off (t in [0, 1]): 1e-9 of its length.
+    fem::add_beam_point_force(model, element, axis_point + (lever - lever_along), force, dof,
                               fem::BeamLoadRule::consistent, 1e-9);
-    const Eigen::Vector3d couple = rt * to_eigen(c.torque);
+    const Eigen::Vector3d couple = rt * to_eigen(c.torque) + lever_along.cross(force);
     dof.segment<3>(fem::dof_index(node_a, 3)) += (1.0 - c.axis_parameter) * couple;
     dof.segment<3>(fem::dof_index(node_b, 3)) += c.axis_parameter * couple;
     any = true;

@@ -343,6 +343,36 @@ TEST(StrutContact, CantileverUnderASphereDeflectsAsTheStaticBeamUnderTheContactF
   EXPECT_LT(loaded.closure, 1e-3);
 }
 
+TEST(StrutContact, ASphereOnTheCantileversEndCapLoadsItsLastElement) {
+  // Put 10 mm beyond the tip, the sphere falls about 0.9 mm onto the tube's rounded end (the end
+  // region: t = 1, the point of action beyond the last node) and slides off it. The end-cap
+  // contact's point lies outside the element; its loads must still go to the element (force at
+  // the end node, the lever's moment as a couple) and the ledger close. 1e-4 s as above.
+  const double dt = 1e-4;
+  const Cantilever c = cantilever(kBeamLength + 0.01, dt);
+  coupling::CouplingOptions options;
+  options.capsules = {c.chain};
+  BackendOptions serial;
+  serial.threads = 1;
+  coupling::CoupledSimulation sim(c.scene, c.bodies, {}, {c.beam}, options, BackendKind::cpu, serial);
+  std::size_t end_contacts = 0;
+  double closure = 0.0, largest_force = 0.0;
+  for (int n = 0; n < 2000; ++n) {
+    ASSERT_NO_THROW(sim.advance(1)) << "step " << n;
+    closure = std::max(closure, std::fabs(sim.energy().closure_error()));
+    for (const CapsuleContactForce& k : sim.soil().capsule_contacts()) {
+      EXPECT_EQ(k.segment, kBeamElements - 1);
+      if (k.axis_parameter == 1.0) ++end_contacts;
+      largest_force = std::max(largest_force, norm(k.force));
+    }
+  }
+  std::printf("end cap: %zu steps in the end region, largest force %.3f N, max closure %.2e\n",
+              end_contacts, largest_force, closure);
+  EXPECT_GT(end_contacts, 10u);  // it did rest on the end cap for a while
+  EXPECT_GT(largest_force, 1.0);
+  EXPECT_LT(closure, 1e-3);  // the bound of the side-loaded cantilever above
+}
+
 // --- The lander's strut touching soil ---------------------------------------------------------
 
 lander::LanderModel strut_test_lander(lander::LanderFidelity fidelity) {
