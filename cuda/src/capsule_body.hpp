@@ -1,7 +1,8 @@
 #pragma once
 // The per-particle work of the capsule (beam) chain walls (host and device), in two passes
 // before every force evaluation, after the triangle-mesh passes (the reference's order):
-// 1. scan_capsule_particle, one thread per sorted particle k: clears k's slots and contribution
+// 1. clear_wall_slots and scan_capsule_particle, one thread per sorted particle k: clears its share
+//    of the new slots (by flat index, coalesced) and k's contribution
 //    and tells whether its centre lies in the box of some chain grown by its radius (on the
 //    device those particles are listed for pass 2; the others have no capsule contact).
 // 2. evaluate_capsule_particle_team, a team of lanes per listed particle (a warp on the device,
@@ -74,8 +75,9 @@ TD_HOST_DEVICE TD_INLINE CapsuleChainView chain_view(const DeviceCapsuleChain& c
   return view;
 }
 
-/// Pass 1 for sorted particle k: clears its slots (no contact with any chain) and its
-/// contribution, and returns whether its centre lies in some chain's box grown by its radius.
+/// Pass 1 for sorted particle k (after clear_wall_slots of the capsule slots, mesh_body.hpp):
+/// clears its contribution and returns whether its centre lies in some chain's box grown by its
+/// radius.
 template <typename Real>
 TD_HOST_DEVICE TD_INLINE bool scan_capsule_particle(const KernelArguments<Real>& a,
                                                     std::uint32_t parity,
@@ -83,15 +85,12 @@ TD_HOST_DEVICE TD_INLINE bool scan_capsule_particle(const KernelArguments<Real>&
                                                     std::uint32_t capsule_parity,
                                                     std::uint32_t k) {
   const DeviceCapsules& capsules = a.constants.capsules;
+  (void)list_parity;  // the slots are cleared by clear_wall_slots
+  (void)capsule_parity;
   const Double4 p = a.state[parity].position_radius[k];
   const Vec3 centre = position_of(p);
-  const std::int32_t identity = a.list[list_parity].material_id[k].y;
-  Int2* new_slot = capsules.slot[1u - capsule_parity];
-  const std::size_t row =
-      static_cast<std::size_t>(identity) * static_cast<std::size_t>(capsules.count);
   bool near = false;
   for (std::int32_t m = 0; m < capsules.count; ++m) {
-    new_slot[row + static_cast<std::size_t>(m)] = {-1, 0};
     const DeviceCapsuleChain& chain = capsules.chains[m];
     near = near || box_reaches(chain.lower, chain.upper, centre, p.w);
   }

@@ -110,8 +110,10 @@ class Engine final : public EngineBase {
   void upload_bonds(const HostBonds& bonds);
   void upload_absorbing(const HostAbsorbing& absorbing);
   void setup_meshes();
-  /// Uploads mesh k's vertex state and bounding boxes (the reference's, from the same positions).
-  void upload_mesh_state(std::size_t k);
+  /// Writes mesh k's vertex state and its bounding box (the reference's, from the same positions)
+  /// into the motion mirror (the triangle boxes: the scan kernel's, mesh_triangle_box).
+  void upload_mesh_state(std::size_t k, const std::vector<Vec3>& positions,
+                         const std::vector<Vec3>& velocities);
   void allocate_mesh_pools(std::uint32_t capacity);
   /// Grows the mesh pools to hold `needed` entries (keeping the current pool) after a halt.
   void grow_mesh_pools(DeviceControl& control);
@@ -141,9 +143,27 @@ class Engine final : public EngineBase {
     std::vector<CapsuleContactForce> capsule;
   };
   const StepReadback& step_readback() const;
+  /// Where the parts of one queued readback lie in readback_host_, and which pools it copied.
+  struct ReadbackLayout {
+    bool valid = false;  ///< queued by advance() and landed (its wait covered the copies)
+    std::uint32_t mesh_parity = 0;
+    std::uint32_t capsule_parity = 0;
+    std::size_t mesh_entries = 0;  ///< entries copied (at least the pool's used ones to serve)
+    std::size_t capsule_entries = 0;
+    std::size_t reduced_count = 0;
+    std::size_t bond_count = 0;
+    std::size_t bond_offset = 0;
+    std::size_t mesh_offset = 0;
+    std::size_t capsule_offset = 0;
+  };
+  /// Queues the reduce kernel and the downloads of the sums, the bond partial sums and the first
+  /// `mesh_entries` / `capsule_entries` of the given pools into readback_host_ (no wait).
+  ReadbackLayout queue_readback(std::uint32_t mesh_parity, std::size_t mesh_entries,
+                                std::uint32_t capsule_parity, std::size_t capsule_entries) const;
   void forget_readback() {
     readback_.has_control = false;
     readback_.complete = false;
+    prefetch_.valid = false;
   }
   DeviceControl current_control() const {
     return readback_.has_control ? readback_.control : read_control();
@@ -179,15 +199,15 @@ class Engine final : public EngineBase {
   std::vector<Bond> bond_pairs_;                            ///< i < j, ascending
   std::vector<ParallelBondProperties> bond_properties_;
   struct HostMesh {
-    std::vector<Vec3> positions;
-    std::vector<Vec3> velocities;
-    std::vector<int> triangles;  ///< 3 per triangle
-    /// [positions | velocities | triangle lower corners | upper corners] in the motion block
-    /// (device) and its mirror (staging, host).
+    std::vector<Vec3> positions;   ///< the scene's (set-up upload; after it only the count)
+    std::vector<Vec3> velocities;  ///< the scene's, as positions
+    std::vector<int> triangles;    ///< 3 per triangle
+    /// [positions | velocities] in the motion block (device) and its mirror (staging, host); the
+    /// triangle boxes are computed on the device (mesh_triangle_box) into their own array.
     std::size_t state_offset = 0;
     Vec3* device_state = nullptr;
     Vec3* staging = nullptr;
-    std::size_t state_size() const { return 2 * positions.size() + 2 * (triangles.size() / 3); }
+    std::size_t state_size() const { return 2 * positions.size(); }
   };
   std::vector<HostMesh> meshes_;
   std::vector<DeviceMesh> device_meshes_;
@@ -220,6 +240,12 @@ class Engine final : public EngineBase {
   mutable StepReadback readback_;
   mutable std::byte* readback_host_ = nullptr;  ///< page-locked landing place of the readback
   mutable std::size_t readback_bytes_ = 0;
+  /// The readback advance() queued before its last wait (coupled scenes: meshes or chains), used
+  /// by step_readback when the control's parities and used counts fit it; and the used counts of
+  /// the last readback (the next prefetch's size).
+  mutable ReadbackLayout prefetch_;
+  mutable std::size_t last_mesh_used_ = 0;
+  mutable std::size_t last_capsule_used_ = 0;
   double rayleigh_time_step_ = 0.0;
   bool broken_ = false;
   std::string broken_message_;
@@ -530,12 +556,16 @@ void Engine<Real>::setup_meshes() {
     d.vertex_triangles = members;
     d.triangle_count = static_cast<std::int32_t>(triangles);
     d.material = in.material;
+    Vec3* boxes = allocate<Vec3>(2 * triangles);  // written by the scan pass of each evaluation
+    d.triangle_lower = boxes;
+    d.triangle_upper = boxes + triangles;
     total_triangles += triangles;
     meshes_.push_back(std::move(m));
     device_meshes_.push_back(d);
   }
   DeviceMeshes& d = constants_.meshes;
   d.count = static_cast<std::int32_t>(meshes_.size());
+  d.triangle_total = static_cast<std::uint32_t>(total_triangles);
   const std::size_t n = scene.particles.size();
   for (auto& slot : d.slot) {
     slot = allocate<Int2>(n * meshes_.size());
@@ -589,31 +619,23 @@ void Engine<Real>::grow_mesh_pools(DeviceControl& control) {
 }
 
 template <typename Real>
-void Engine<Real>::upload_mesh_state(std::size_t k) {
+void Engine<Real>::upload_mesh_state(std::size_t k, const std::vector<Vec3>& positions,
+                                     const std::vector<Vec3>& velocities) {
   HostMesh& m = meshes_[k];
-  const std::size_t triangles = m.triangles.size() / 3;
   const std::size_t vertices = m.positions.size();
   wait_for_motion_upload();
-  std::copy(m.positions.begin(), m.positions.end(), m.staging);
-  std::copy(m.velocities.begin(), m.velocities.end(), m.staging + vertices);
-  Vec3* lower = m.staging + 2 * vertices;
-  Vec3* upper = lower + triangles;
+  std::copy(positions.begin(), positions.end(), m.staging);
+  std::copy(velocities.begin(), velocities.end(), m.staging + vertices);
+  // The mesh box over the triangles' vertices (the scan's cull; the triangle boxes are the scan
+  // kernel's, mesh_triangle_box).
   Vec3 mesh_lower{1e300, 1e300, 1e300};
   Vec3 mesh_upper{-1e300, -1e300, -1e300};
-  for (std::size_t t = 0; t < triangles; ++t) {
-    Vec3 lo{1e300, 1e300, 1e300};
-    Vec3 hi{-1e300, -1e300, -1e300};
-    for (int c = 0; c < 3; ++c) {
-      const Vec3 x = m.positions[static_cast<std::size_t>(m.triangles[3 * t + static_cast<std::size_t>(c)])];
-      lo = {std::min(lo.x, x.x), std::min(lo.y, x.y), std::min(lo.z, x.z)};
-      hi = {std::max(hi.x, x.x), std::max(hi.y, x.y), std::max(hi.z, x.z)};
-      mesh_lower = {std::min(mesh_lower.x, x.x), std::min(mesh_lower.y, x.y),
-                    std::min(mesh_lower.z, x.z)};
-      mesh_upper = {std::max(mesh_upper.x, x.x), std::max(mesh_upper.y, x.y),
-                    std::max(mesh_upper.z, x.z)};
-    }
-    lower[t] = lo;
-    upper[t] = hi;
+  for (const int id : m.triangles) {
+    const Vec3 x = positions[static_cast<std::size_t>(id)];
+    mesh_lower = {std::min(mesh_lower.x, x.x), std::min(mesh_lower.y, x.y),
+                  std::min(mesh_lower.z, x.z)};
+    mesh_upper = {std::max(mesh_upper.x, x.x), std::max(mesh_upper.y, x.y),
+                  std::max(mesh_upper.z, x.z)};
   }
   device_meshes_[k].lower = mesh_lower;
   device_meshes_[k].upper = mesh_upper;
@@ -646,9 +668,7 @@ void Engine<Real>::set_mesh_motion(std::size_t mesh, const std::vector<Vec3>& po
           mesh, name, v));
     }
   }
-  m.positions = positions;
-  m.velocities = velocities;
-  upload_mesh_state(mesh);
+  upload_mesh_state(mesh, positions, velocities);
 }
 
 template <typename Real>
@@ -1123,14 +1143,11 @@ void Engine<Real>::setup_motion_block() {
   for (std::size_t k = 0; k < meshes_.size(); ++k) {
     HostMesh& m = meshes_[k];
     const std::size_t vertices = m.positions.size();
-    const std::size_t triangles = m.triangles.size() / 3;
     m.device_state = reinterpret_cast<Vec3*>(motion_device_ + m.state_offset);
     m.staging = reinterpret_cast<Vec3*>(motion_host_ + m.state_offset);
     DeviceMesh& d = device_meshes_[k];
     d.positions = m.device_state;
     d.velocities = m.device_state + vertices;
-    d.triangle_lower = m.device_state + 2 * vertices;
-    d.triangle_upper = m.device_state + 2 * vertices + triangles;
   }
   for (std::size_t k = 0; k < chains_.size(); ++k) {
     HostChain& c = chains_[k];
@@ -1154,7 +1171,9 @@ void Engine<Real>::setup_motion_block() {
         reinterpret_cast<DeviceCapsuleChain*>(motion_device_ + chain_table_offset_);
     constants_.capsules.chains = device_chain_table_;
   }
-  for (std::size_t k = 0; k < meshes_.size(); ++k) upload_mesh_state(k);
+  for (std::size_t k = 0; k < meshes_.size(); ++k) {
+    upload_mesh_state(k, meshes_[k].positions, meshes_[k].velocities);
+  }
   for (std::size_t k = 0; k < chains_.size(); ++k) upload_capsule_state(k);
   flush_motion();
 }
@@ -1175,22 +1194,22 @@ void Engine<Real>::flush_motion() {
 }
 
 template <typename Real>
-const typename Engine<Real>::StepReadback& Engine<Real>::step_readback() const {
-  if (readback_.complete) return readback_;
-  const DeviceControl control = current_control();
-  // Everything the coupled step reads, in queued copies into one page-locked block, one wait.
-  const std::size_t reduced_count = reduced_size(constants_.plane_count);
+typename Engine<Real>::ReadbackLayout Engine<Real>::queue_readback(
+    std::uint32_t mesh_parity, std::size_t mesh_entries, std::uint32_t capsule_parity,
+    std::size_t capsule_entries) const {
+  ReadbackLayout l;
+  l.mesh_parity = mesh_parity;
+  l.capsule_parity = capsule_parity;
+  l.mesh_entries = mesh_entries;
+  l.capsule_entries = capsule_entries;
+  l.reduced_count = reduced_size(constants_.plane_count);
   const DeviceBonds& bonds = constants_.bonds;
-  const std::size_t bond_count =
+  l.bond_count =
       bonds.count != 0u ? static_cast<std::size_t>(bonds.block_count) * kBondTermCount : 0;
-  const std::uint32_t mesh_parity = control.mesh_parity;
-  const std::uint32_t capsule_parity = control.capsule_parity;
-  const std::size_t mesh_used = meshes_.empty() ? 0 : control.mesh_used[mesh_parity];
-  const std::size_t capsule_used = chains_.empty() ? 0 : control.capsule_used[capsule_parity];
-  const std::size_t bond_offset = aligned(reduced_count * sizeof(double));
-  const std::size_t mesh_offset = bond_offset + aligned(bond_count * sizeof(double));
-  const std::size_t capsule_offset = mesh_offset + aligned(mesh_used * sizeof(MeshPoolEntry));
-  const std::size_t bytes = capsule_offset + aligned(capsule_used * sizeof(CapsulePoolEntry));
+  l.bond_offset = aligned(l.reduced_count * sizeof(double));
+  l.mesh_offset = l.bond_offset + aligned(l.bond_count * sizeof(double));
+  l.capsule_offset = l.mesh_offset + aligned(mesh_entries * sizeof(MeshPoolEntry));
+  const std::size_t bytes = l.capsule_offset + aligned(capsule_entries * sizeof(CapsulePoolEntry));
   if (bytes > readback_bytes_) {
     executor_->synchronize();
     executor_->release_host(readback_host_);
@@ -1201,36 +1220,61 @@ const typename Engine<Real>::StepReadback& Engine<Real>::step_readback() const {
     readback_bytes_ = grown;
   }
   executor_->reduce_queued(reinterpret_cast<double*>(readback_host_));
-  if (bond_count != 0) {
-    executor_->download_queued(readback_host_ + bond_offset, bonds.partial,
-                               bond_count * sizeof(double));
+  if (l.bond_count != 0) {
+    executor_->download_queued(readback_host_ + l.bond_offset, bonds.partial,
+                               l.bond_count * sizeof(double));
   }
-  if (mesh_used != 0) {
-    executor_->download_queued(readback_host_ + mesh_offset, constants_.meshes.pool[mesh_parity],
-                               mesh_used * sizeof(MeshPoolEntry));
+  if (mesh_entries != 0) {
+    executor_->download_queued(readback_host_ + l.mesh_offset, constants_.meshes.pool[mesh_parity],
+                               mesh_entries * sizeof(MeshPoolEntry));
   }
-  if (capsule_used != 0) {
-    executor_->download_queued(readback_host_ + capsule_offset,
+  if (capsule_entries != 0) {
+    executor_->download_queued(readback_host_ + l.capsule_offset,
                                constants_.capsules.pool[capsule_parity],
-                               capsule_used * sizeof(CapsulePoolEntry));
+                               capsule_entries * sizeof(CapsulePoolEntry));
   }
-  executor_->synchronize();
+  return l;
+}
+
+template <typename Real>
+const typename Engine<Real>::StepReadback& Engine<Real>::step_readback() const {
+  if (readback_.complete) return readback_;
+  const DeviceControl control = current_control();
+  // Everything the coupled step reads, in queued copies into one page-locked block, one wait;
+  // served without a wait from the copies advance() queued before its own wait when they hold
+  // the current pools' used entries (the same bytes: nothing ran on the device in between).
+  const std::uint32_t mesh_parity = control.mesh_parity;
+  const std::uint32_t capsule_parity = control.capsule_parity;
+  const std::size_t mesh_used = meshes_.empty() ? 0 : control.mesh_used[mesh_parity];
+  const std::size_t capsule_used = chains_.empty() ? 0 : control.capsule_used[capsule_parity];
+  ReadbackLayout l = prefetch_;
+  prefetch_.valid = false;
+  const bool mesh_fits =
+      mesh_used == 0 || (l.mesh_parity == mesh_parity && mesh_used <= l.mesh_entries);
+  const bool capsule_fits = capsule_used == 0 || (l.capsule_parity == capsule_parity &&
+                                                  capsule_used <= l.capsule_entries);
+  if (!(l.valid && mesh_fits && capsule_fits)) {
+    l = queue_readback(mesh_parity, mesh_used, capsule_parity, capsule_used);
+    executor_->synchronize();
+  }
+  last_mesh_used_ = mesh_used;
+  last_capsule_used_ = capsule_used;
   const auto* sums = reinterpret_cast<const double*>(readback_host_);
-  readback_.reduced.assign(sums, sums + reduced_count);
+  readback_.reduced.assign(sums, sums + l.reduced_count);
   readback_.bond_totals =
-      bond_count != 0
-          ? sum_bond_partials(reinterpret_cast<const double*>(readback_host_ + bond_offset),
-                              bonds.block_count)
+      l.bond_count != 0
+          ? sum_bond_partials(reinterpret_cast<const double*>(readback_host_ + l.bond_offset),
+                              constants_.bonds.block_count)
           : std::vector<double>(kBondTermCount, 0.0);
   std::vector<MeshPoolEntry> mesh_entries(mesh_used);
   if (mesh_used != 0) {
-    std::memcpy(mesh_entries.data(), readback_host_ + mesh_offset,
+    std::memcpy(mesh_entries.data(), readback_host_ + l.mesh_offset,
                 mesh_used * sizeof(MeshPoolEntry));
   }
   readback_.mesh = mesh_records(mesh_entries);
   std::vector<CapsulePoolEntry> capsule_entries(capsule_used);
   if (capsule_used != 0) {
-    std::memcpy(capsule_entries.data(), readback_host_ + capsule_offset,
+    std::memcpy(capsule_entries.data(), readback_host_ + l.capsule_offset,
                 capsule_used * sizeof(CapsulePoolEntry));
   }
   readback_.capsule = capsule_records(capsule_entries);
@@ -1365,6 +1409,12 @@ void Engine<Real>::advance(std::int64_t steps) {
   if (steps < 0) throw std::invalid_argument(fmt::format("advance: steps = {} < 0", steps));
   if (broken_) throw Error("the CUDA backend stopped earlier: " + broken_message_);
   if (steps == 0) return;
+  // The pools' parities after the steps if none halts (each wall evaluation flips them once):
+  // the coupled step's readback is queued before the last wait (checked when it is served).
+  const bool prefetch = (!meshes_.empty() || !chains_.empty()) && readback_.has_control;
+  const std::uint32_t flip = static_cast<std::uint32_t>(steps & 1);
+  const std::uint32_t mesh_parity_after = readback_.control.mesh_parity ^ flip;
+  const std::uint32_t capsule_parity_after = readback_.control.capsule_parity ^ flip;
   forget_readback();
   flush_motion();
   const std::int64_t target = step_ + steps;
@@ -1376,6 +1426,19 @@ void Engine<Real>::advance(std::int64_t steps) {
     executor_->steps(chunk, with_drift, with_final);
     with_drift = false;
     fused_left -= chunk;
+    ReadbackLayout queued;
+    if (with_final && prefetch) {
+      // At most the pool's capacity; a guess from the last readback (served only if it fits).
+      const auto entries = [](std::size_t last, std::uint32_t capacity) {
+        return std::min<std::size_t>(capacity, 2 * last + 64);
+      };
+      const std::size_t mesh_entries =
+          meshes_.empty() ? 0 : entries(last_mesh_used_, constants_.meshes.capacity);
+      const std::size_t capsule_entries =
+          chains_.empty() ? 0 : entries(last_capsule_used_, constants_.capsules.capacity);
+      queued = queue_readback(mesh_parity_after, mesh_entries, capsule_parity_after,
+                              capsule_entries);
+    }
     DeviceControl control = read_control();
     if (grow_overflowed_pool(control)) {
       // The run stopped at the wall evaluations of this step (nothing of the step changed yet).
@@ -1395,6 +1458,8 @@ void Engine<Real>::advance(std::int64_t steps) {
     if (with_final) {
       readback_.control = control;  // the state after the last step (read_control waited)
       readback_.has_control = true;
+      prefetch_ = queued;
+      prefetch_.valid = prefetch;  // its copies landed before read_control's wait ended
       break;
     }
   }

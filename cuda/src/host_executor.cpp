@@ -243,6 +243,15 @@ class HostExecutor final : public Executor<Real> {
       return first;
     };
     bool overflow = false;
+    // The scan kernel's triangle boxes and clear of every new slot, before any particle's
+    // contacts (as on the device).
+    for (std::uint32_t t = 0; t < a_.constants.meshes.triangle_total; ++t) {
+      mesh_triangle_box(a_.constants.meshes, t);
+    }
+    for (std::uint32_t k = 0; k < a_.constants.particle_count; ++k) {
+      clear_wall_slots(a_.constants.meshes.slot[1u - mesh_parity], a_.constants.meshes.count,
+                       a_.constants.particle_count, k);
+    }
     for (std::uint32_t k = 0; k < a_.constants.particle_count; ++k) {
       MeshThreadTerms t;
       evaluate_mesh_particle(a_, parity, list_parity, mesh_parity, dt, k, t, take);
@@ -278,6 +287,10 @@ class HostExecutor final : public Executor<Real> {
       return first;
     };
     bool overflow = false;
+    for (std::uint32_t k = 0; k < a_.constants.particle_count; ++k) {  // as evaluate_meshes
+      clear_wall_slots(a_.constants.capsules.slot[1u - capsule_parity],
+                       a_.constants.capsules.count, a_.constants.particle_count, k);
+    }
     for (std::uint32_t k = 0; k < a_.constants.particle_count; ++k) {
       CapsuleThreadTerms t;
       evaluate_capsule_particle(a_, parity, list_parity, capsule_parity, dt, k, t, take);

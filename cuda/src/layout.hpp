@@ -133,15 +133,16 @@ struct DevicePlane {
 };
 
 /// One triangle-mesh wall on the device (mesh_body.hpp). The host uploads the vertex state and
-/// the bounding boxes (the reference's, from the same positions) at every set_mesh_motion.
+/// the mesh's bounding box at every set_mesh_motion; the scan pass of every evaluation computes
+/// the triangles' boxes from the same positions with the reference's min/max (mesh_triangle_box).
 struct DeviceMesh {
   const Vec3* positions = nullptr;   ///< [vertices], m
   const Vec3* velocities = nullptr;  ///< [vertices], m/s
   const int* triangle_vertices = nullptr;      ///< 3 per triangle
   const int* vertex_triangle_start = nullptr;  ///< [vertices + 1]
   const int* vertex_triangles = nullptr;
-  const Vec3* triangle_lower = nullptr;  ///< [triangles] bounding box of each triangle
-  const Vec3* triangle_upper = nullptr;
+  Vec3* triangle_lower = nullptr;  ///< [triangles] bounding box of each triangle (device-made)
+  Vec3* triangle_upper = nullptr;
   Vec3 lower;  ///< bounding box of the mesh
   Vec3 upper;
   std::int32_t triangle_count = 0;
@@ -188,6 +189,7 @@ constexpr int kMaxMeshCandidates = 256;
 /// entries: the results do not.
 struct DeviceMeshes {
   std::int32_t count = 0;
+  std::uint32_t triangle_total = 0;  ///< of all meshes (the scan pass's triangle boxes)
   const DeviceMesh* meshes = nullptr;
   std::uint32_t capacity = 0;         ///< entries of each pool, and contributions
   MeshPoolEntry* pool[2] = {nullptr, nullptr};

@@ -1,7 +1,8 @@
 #pragma once
 // The per-particle work of the triangle-mesh walls (host and device), in two passes before every
 // force evaluation:
-// 1. scan_mesh_particle, one thread per sorted particle k: clears k's slots and tells whether its
+// 1. clear_wall_slots and scan_mesh_particle, one thread per sorted particle k: clears its share of
+//    the new slots (by flat index, coalesced) and k's contribution, and tells whether its
 //    centre lies in the bounding box of some mesh grown by its radius (on the device those
 //    particles are listed for pass 2; the others have no mesh contact).
 // 2. evaluate_mesh_particle_team, a team of lanes per listed particle (a warp on the device, one
@@ -100,21 +101,54 @@ struct MeshScratch {
   std::uint32_t pad[2];
 };
 
-/// Pass 1 for sorted particle k: clears its slots (no contact with any mesh) and its contribution,
-/// and returns whether its centre lies in some mesh's box grown by its radius.
+/// Pass 1, the clear: slot elements k, k + n, k + 2n, ... of the new n x count slot array (every
+/// (identity, mesh) pair of the array, by flat index) mean no history. Scan thread k clears them
+/// after the flat index, not sphere k's own row, so that a warp's stores are contiguous (32
+/// consecutive elements per store instead of 32 rows); the host emulation clears the whole array
+/// before its per-particle loop, as the device's scan kernel ends before the contact kernel.
+TD_HOST_DEVICE TD_INLINE void clear_wall_slots(Int2* new_slot, std::int32_t count,
+                                               std::uint32_t particle_count, std::uint32_t k) {
+  for (std::int32_t m = 0; m < count; ++m) {
+    new_slot[static_cast<std::size_t>(m) * particle_count + k] = {-1, 0};
+  }
+}
+
+/// Pass 1, the triangle boxes: the box of triangle `t` of all meshes (counted over the meshes in
+/// order) from its three vertices' positions, with the reference's min/max in vertex order (the
+/// host formerly computed them at set_mesh_motion the same way). The scan kernel's threads make
+/// them (grid-stride) before the contact kernel reads them; the host emulation before its loop.
+TD_HOST_DEVICE TD_INLINE void mesh_triangle_box(const DeviceMeshes& meshes, std::uint32_t t) {
+  std::int32_t m = 0;
+  while (m < meshes.count && t >= static_cast<std::uint32_t>(meshes.meshes[m].triangle_count)) {
+    t -= static_cast<std::uint32_t>(meshes.meshes[m].triangle_count);
+    ++m;
+  }
+  if (m == meshes.count) return;
+  const DeviceMesh& mesh = meshes.meshes[m];
+  Vec3 lo{1e300, 1e300, 1e300};
+  Vec3 hi{-1e300, -1e300, -1e300};
+  for (int c = 0; c < 3; ++c) {
+    const Vec3 x = mesh.positions[mesh.triangle_vertices[3u * t + static_cast<std::uint32_t>(c)]];
+    lo = {x.x < lo.x ? x.x : lo.x, x.y < lo.y ? x.y : lo.y, x.z < lo.z ? x.z : lo.z};  // std::min
+    hi = {hi.x < x.x ? x.x : hi.x, hi.y < x.y ? x.y : hi.y, hi.z < x.z ? x.z : hi.z};  // std::max
+  }
+  mesh.triangle_lower[t] = lo;
+  mesh.triangle_upper[t] = hi;
+}
+
+/// Pass 1 for sorted particle k (after clear_wall_slots of the mesh slots): clears its
+/// contribution and returns whether its centre lies in some mesh's box grown by its radius.
 template <typename Real>
 TD_HOST_DEVICE TD_INLINE bool scan_mesh_particle(const KernelArguments<Real>& a,
                                                  std::uint32_t parity, std::uint32_t list_parity,
                                                  std::uint32_t mesh_parity, std::uint32_t k) {
   const DeviceMeshes& meshes = a.constants.meshes;
+  (void)list_parity;  // the slots are cleared by clear_wall_slots
+  (void)mesh_parity;
   const Double4 p = a.state[parity].position_radius[k];
   const Vec3 centre = position_of(p);
-  const std::int32_t identity = a.list[list_parity].material_id[k].y;
-  Int2* new_slot = meshes.slot[1u - mesh_parity];
-  const std::size_t row = static_cast<std::size_t>(identity) * static_cast<std::size_t>(meshes.count);
   bool near = false;
   for (std::int32_t m = 0; m < meshes.count; ++m) {
-    new_slot[row + static_cast<std::size_t>(m)] = {-1, 0};
     const DeviceMesh& mesh = meshes.meshes[m];
     near = near || box_reaches(mesh.lower, mesh.upper, centre, p.w);
   }

@@ -157,16 +157,22 @@ constexpr std::uint32_t kMeshContactMaxBlocks = 512;
 static_assert(kMeshWarpsPerBlock * sizeof(MeshScratch) <= 48 * 1024,
               "mesh contact kernel: scratch above the static shared memory");
 
-/// Pass 1 of the triangle-mesh walls (mesh_body.hpp), one thread per particle: clears the
-/// particle's slots and lists it when its centre lies in a grown mesh box (one atomic per warp;
-/// the list's order depends on timing, the results do not).
+/// Pass 1 of the triangle-mesh walls (mesh_body.hpp), one thread per particle: the triangle boxes
+/// (grid-stride, mesh_triangle_box), its share of the new slots (clear_wall_slots, by flat index)
+/// and the particle's contribution cleared; lists the particle when its centre lies in a grown
+/// mesh box (one atomic per warp; the list's order depends on timing, the results do not).
 template <typename Real>
 __global__ void __launch_bounds__(kBlockSize) mesh_scan_kernel(const KernelArguments<Real> a) {
   DeviceControl* control = a.control;
   if (block_halted(control)) return;
   const std::uint32_t k = blockIdx.x * kBlockSize + threadIdx.x;
+  for (std::uint32_t t = k; t < a.constants.meshes.triangle_total; t += gridDim.x * kBlockSize) {
+    mesh_triangle_box(a.constants.meshes, t);
+  }
   bool near = false;
   if (k < a.constants.particle_count) {
+    clear_wall_slots(a.constants.meshes.slot[1u - control->mesh_parity], a.constants.meshes.count,
+                     a.constants.particle_count, k);
     near = scan_mesh_particle(a, control->state_parity, control->list_parity,
                               control->mesh_parity, k);
   }
@@ -253,8 +259,9 @@ constexpr std::uint32_t kCapsuleContactMaxBlocks = 512;
 static_assert(kCapsuleWarpsPerBlock * sizeof(CapsuleScratch) <= 48 * 1024,
               "capsule contact kernel: scratch above the static shared memory");
 
-/// Pass 1 of the capsule chain walls (capsule_body.hpp), one thread per particle: clears the
-/// particle's slots and lists it when its centre lies in a grown chain box.
+/// Pass 1 of the capsule chain walls (capsule_body.hpp), one thread per particle: clears its
+/// share of the new slots (clear_wall_slots) and lists the particle when its centre lies in a
+/// grown chain box.
 template <typename Real>
 __global__ void __launch_bounds__(kBlockSize) capsule_scan_kernel(const KernelArguments<Real> a) {
   DeviceControl* control = a.control;
@@ -262,6 +269,8 @@ __global__ void __launch_bounds__(kBlockSize) capsule_scan_kernel(const KernelAr
   const std::uint32_t k = blockIdx.x * kBlockSize + threadIdx.x;
   bool near = false;
   if (k < a.constants.particle_count) {
+    clear_wall_slots(a.constants.capsules.slot[1u - control->capsule_parity],
+                     a.constants.capsules.count, a.constants.particle_count, k);
     near = scan_capsule_particle(a, control->state_parity, control->list_parity,
                                  control->capsule_parity, k);
   }
