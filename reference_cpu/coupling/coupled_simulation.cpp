@@ -350,11 +350,21 @@ CoupledEnergy CoupledSimulation::energy() const {
   e.initial_total = initial_total_;
   e.mesh_work_on_soil = mesh_work_;
   e.contact_work_on_bodies = e.bodies.external_work;
-  for (const FlexibleStructure& s : structures_) {
-    e.structure_kinetic += s.kinetic_energy();
-    e.structure_strain += s.strain_energy();
-    e.structure_frame_work += s.frame_work();
-    e.structure_damping_work += s.damping_work();
+  // The strain energies (a sparse product each) are sampled every step: one structure per
+  // thread as in the solves, then summed in the structures' order (the same bits on any count).
+  const std::size_t ns = structures_.size();
+  std::vector<double> kinetic(ns), strain(ns);
+  const int threads = std::max(1, std::min<int>(structure_threads_, static_cast<int>(ns)));
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (std::size_t s = 0; s < ns; ++s) {
+    kinetic[s] = structures_[s].kinetic_energy();
+    strain[s] = structures_[s].strain_energy();
+  }
+  for (std::size_t s = 0; s < ns; ++s) {
+    e.structure_kinetic += kinetic[s];
+    e.structure_strain += strain[s];
+    e.structure_frame_work += structures_[s].frame_work();
+    e.structure_damping_work += structures_[s].damping_work();
   }
   e.structure_initial_mechanical = structure_initial_;
   return e;
