@@ -285,8 +285,9 @@ int main(int argc, char** argv) {
                 scene.particles.size(), scene.meshes.size(), triangles, vertices,
                 scene.capsules.size(), segments, nodes, steps);
     std::printf("| part | us per step | bytes per step |\n|---|---|---|\n");
+    // Positions and velocities (the triangle boxes are made on the device since run 8).
     std::printf("| set_mesh_motion (4 pads, host to device) | %.1f | %zu |\n", motion * per,
-                vertices * 2 * sizeof(Vec3) + triangles * 2 * sizeof(Vec3));
+                vertices * 2 * sizeof(Vec3));
     if (struts) {
       std::printf("| set_capsule_motion (%zu chains, host to device) | %.1f | %zu |\n",
                   scene.capsules.size(), chain_motion * per, (3 * nodes + 2 * segments) * sizeof(Vec3));
