@@ -2,7 +2,7 @@
 # 4 m/s, g = 1.63 m/s^2, 1.0 s, the Eq. 6 bed of beds/lunar_eq6.h5) with the lander's FEM structure
 # in the loop (cabin skin and footpad dishes as shells, upper legs with the secondary struts and
 # lower cylinders as beams: 4052 elements on 13 bodies, docs/theory/lander.md), advanced at the DEM
-# step as the paper does. Set lander.multi_rate_steps (e.g. 4) for the asynchronous step.
+# step as the paper does. Set lander.multi_rate_steps: 2 for the asynchronous step (above 2 is refused at this level: docs/landing.md).
 # Run on a GPU with cuda/scripts/paper_scene.sh scenes/lunar_4-0_flexible.yaml; what it costs and
 # changes against the buffered level: docs/landing.md, "Fidelity levels".
 schema_version: 1

@@ -193,6 +193,15 @@ void parse_lander(const std::optional<Value>& section, SceneBuilder& builder) {
   }
   if (const auto v = m.optional("multi_rate_steps")) {
     d.multi_rate_steps = static_cast<int>(v->as_int(1, 1000));
+    // Measured (docs/landing.md, multi-rate): at the flexible level k = 2 follows single rate on
+    // the lander's soil beds, k = 4 lets the soil-shell exchange grow without bound (the quick
+    // scene and the paper scene: ledger closure -0.98 .. -3.9, leg forces x 4-35).
+    if (d.fidelity == lander::LanderFidelity::flexible && d.multi_rate_steps > 2) {
+      v->fail(fmt::format("multi_rate_steps {} at `fidelity: flexible`: above 2 the soil-shell "
+                          "exchange is unstable on lander-scale soil beds (docs/landing.md, "
+                          "\"Multi-rate\"); use 1 or 2",
+                          d.multi_rate_steps));
+    }
   }
   if (const auto v = m.optional("strut_contacts")) {
     // The struts as capsules touching the soil (default on); false: the footpads alone.

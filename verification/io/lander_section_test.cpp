@@ -114,6 +114,15 @@ TEST(LanderSection, MistakesNameTheKey) {
                          "  clearance: 0.001\n",
                          "  clearance: 0.001\n  structure_implicit_exchange: false\n"))
                    .lander->description.structure_implicit_exchange);
+  const std::string flexible = edit(t, "fidelity: rigid_with_buffers", "fidelity: flexible");
+  EXPECT_EQ(load(edit(flexible, "  clearance: 0.001\n", "  clearance: 0.001\n  multi_rate_steps: 2\n"))
+                .lander->description.multi_rate_steps,
+            2);
+  expect_error(edit(flexible, "  clearance: 0.001\n", "  clearance: 0.001\n  multi_rate_steps: 4\n"),
+               "multi_rate_steps", "lander.multi_rate_steps", "unstable");
+  EXPECT_EQ(load(edit(t, "  clearance: 0.001\n", "  clearance: 0.001\n  multi_rate_steps: 4\n"))
+                .lander->description.multi_rate_steps,
+            4);  // the buffered lander at k = 4 follows single rate (docs/landing.md)
   expect_error(edit(t, "  clearance: 0.001\n", "  clearance: 0.001\n  structure_implicit_exchange: false\n"),
                "structure_implicit_exchange", "lander.structure_implicit_exchange", "fidelity: flexible");
   expect_error(edit(t, "fidelity: rigid_with_buffers", "fidelity: wobbly"), "fidelity:",
