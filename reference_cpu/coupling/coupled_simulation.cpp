@@ -746,7 +746,8 @@ void CoupledSimulation::long_step() {
     if (implicit_exchange_) linearise_structure_contacts(s);
     const auto body = static_cast<std::size_t>(structures_[s].description().body);
     structure_loads_[s] = structures_[s].step(pose(static_cast<int>(body)), end_acceleration[body],
-                                              end_angular_acceleration[body], end_forces[s]);
+                                              end_angular_acceleration[body], end_forces[s],
+                                              k > 1);
   }
   for (std::size_t b = 0; b < nb; ++b) {
     bodies_.set_external_load(static_cast<int>(b), rigid_end[b].force, rigid_end[b].torque);

@@ -278,13 +278,19 @@ void FlexibleStructure::predict(const BodyPose& end_pose, Vec3 acceleration,
 }
 
 BodyLoad FlexibleStructure::step(const BodyPose& pose, Vec3 acceleration, Vec3 angular_acceleration,
-                                 const std::vector<Vec3>& f) {
+                                 const std::vector<Vec3>& f, bool long_step_loads) {
   const double c = 4.0 / (dt_ * dt_);
   const Vec3 start_momentum = momentum_pair(pose_, v_).force;
   const Vec3 start_moment = momentum_pair(pose_, v_).torque;
   Eigen::VectorXd rhs = load(pose, acceleration, angular_acceleration, f) + history();
   // Implicit exchange: the soil's force was computed at the trial step; about it,
   // f(d) ~ f - K_c (d - d_trial), and what the linearisation adds is carried to the next restart.
+  // Multi-rate: the end load 2/k sum - F_start was made against the soil's start force; the
+  // start load here also held the carried correction (restart()), so take it off the end load:
+  // the trapezoidal rule then sees F_start + F_end = 2 F_mean, the soil's impulse. Left in, the
+  // correction acts with weight h/2 although the soil's trapezoids give the start point dt/2:
+  // k times over, a loop that grew without bound at k = 4 on the lander's dishes (section 7).
+  if (long_step_loads && has_correction_) rhs -= contact_correction_;
   const bool implicit = !low_rank_.empty() && trial_u_.size() == u_.size();
   if (implicit) rhs += apply_contact_matrix(trial_u_);
   const Eigen::VectorXd u = solve(rhs);

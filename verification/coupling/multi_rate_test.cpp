@@ -195,7 +195,8 @@ TEST(MultiRate, FlexibleFootpadOnHeavySpheresKeepsItsLedgerAtLongSteps) {
     // The ledger at k = 4 and 8. The elastic part of the mesh's path is linear in the long step
     // (docs/theory/coupling.md section 7), so the soil's work on it is the structure's own but
     // for the last DEM step's velocity (the trial's): the closure grows about linearly in h from
-    // k = 1's 4.6e-4 (measured 4.9e-4, 1.1e-3, 2.2e-3 at k = 2, 4, 8). 5e-3 is 2.3x the k = 8
+    // k = 1's 4.6e-4 (measured 4.9e-4, 1.1e-3, 2.2e-3 at k = 2, 4, 8; since the long step's end
+    // load takes off the carried contact correction, 1.04e-3, 1.15e-3, 1.36e-3). 5e-3 is 2.3x the k = 8
     // value and fails the Hermite path of the elastic part (the code before: 3.5e-3 and 1.8e-2
     // at k = 4 and 8, the soil dissipating 3.8 % more than at k = 1 at k = 8 for energy that the
     // plate never gave; now +0.15 % and +0.33 %). The 1 % bound on the soil's dissipation is 3x
@@ -206,7 +207,8 @@ TEST(MultiRate, FlexibleFootpadOnHeavySpheresKeepsItsLedgerAtLongSteps) {
     }
   }
   // The force history converges towards k = 1: measured 2.5e-3, 6.2e-3, 1.5e-2 of the peak at
-  // k = 2, 4, 8, order 1.29 (first order is what the sampled contact events allow: a sphere
+  // k = 2, 4, 8, order 1.29 (since the end load takes off the carried correction: 3.0e-3,
+  // 5.5e-3, 1.1e-2, order 0.91) (first order is what the sampled contact events allow: a sphere
   // meets the dish up to h - dt later). The errors must grow with k and the order exceed 0.8
   // (the scatter of the contact events; no convergence would give 0).
   const double order = std::log(force_error[2] / force_error[0]) / std::log(4.0);
@@ -214,6 +216,112 @@ TEST(MultiRate, FlexibleFootpadOnHeavySpheresKeepsItsLedgerAtLongSteps) {
   EXPECT_GT(force_error[1], force_error[0]);
   EXPECT_GT(force_error[2], force_error[1]);
   EXPECT_GT(order, 0.8);
+}
+
+}  // namespace
+}  // namespace touchdown::verification
+
+namespace touchdown::verification {
+namespace {
+
+/// The structure's elastic displacements (body frame, 6 per node, attached nodes 0).
+Eigen::VectorXd displacements(const coupling::FlexibleStructure& s) { return s.elastic_displacement(); }
+
+TEST(MultiRate, LongStepLoadsCarryTheSoilsImpulseWhateverTheCarriedContactCorrection) {
+  // The multi-rate long step's end load is F_end = 2/k sum - F_0, made against the soil's start
+  // force F_0; restart() adds the implicit exchange's carried correction c (its estimate of the
+  // force at the structure's own state) to the start load. The step's two loads must still sum
+  // to 2 F_mean, the soil's impulse (docs/theory/coupling.md section 7): with c left in, it acts
+  // with weight h/2 where the soil's trapezoids give the start point dt/2, k times over, and the
+  // flexible lander's dish at k = 4 on the quick bed rang up without bound (leg 3 at 530 kN).
+  // Plate A: a first step with a linearised contact on three centre nodes (so it carries c
+  // into the next restart), then a long step (no contact linearised) with start and end loads
+  // F_0, F_e. Plate B: the same first step with the load c added explicitly (the same state,
+  // no carried correction), then the long step with F_0 + c and F_e - c: the sum the fixed step
+  // must see. A and B must agree to round-off; the old end load (A without the long-step flag)
+  // must not (it sees F_0 + c and F_e).
+  FlexiblePad pad = flexible_pad(1.0, 0.0, 1);
+  pad.structure.mesh = -1;
+  const double h = 4 * 5.87e-5;  // the quick bed's DEM step at k = 4
+  const coupling::BodyPose pose{};  // at rest at the origin: loads only, no frame loads
+  const Vec3 no_gravity{0.0, 0.0, 0.0}, zero{0.0, 0.0, 0.0};
+  coupling::FlexibleStructure a(pad.structure, pose, no_gravity, h);
+  const std::size_t n = a.node_count();
+  const std::vector<Vec3> none(n, zero);
+  std::vector<Vec3> f1(n, zero), f0(n, zero), fe(n, zero);
+  for (std::size_t i = 0; i < n; ++i) {
+    const double s = static_cast<double>(i);
+    f1[i] = {0.3 * std::sin(s), 0.2 * std::cos(s), -5.0 - std::sin(0.7 * s)};
+    f0[i] = {0.1 * std::cos(s), -0.2 * std::sin(s), -8.0 + std::cos(1.3 * s)};
+    fe[i] = {-0.2 * std::sin(s), 0.1, -6.0 - 0.5 * std::cos(s)};
+  }
+  coupling::ContactLinearisation contact;
+  contact.nodes = {0, 2, 1};
+  contact.weights = {1.0 / 3.0, 1.0 / 3.0, 1.0 / 3.0};
+  contact.normal = {0.0, 0.0, 1.0};
+  contact.stiffness = 5.0e6;  // N/m: S_n + 2/h gamma_n of a 0.5 kg sphere at 500 N (section 7)
+  std::vector<Vec3> trial_x, trial_v;
+  Eigen::VectorXd trial = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(6 * n));
+  const auto first_step = [&](coupling::FlexibleStructure& s) {
+    s.restart(pose, zero, zero, none);
+    s.set_contact_linearisation(pose, {contact});
+    s.predict(pose, zero, zero, none, trial_x, trial_v);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Eigen::Vector3d rest = s.body_frame_model().nodes[i];
+      const auto r = static_cast<Eigen::Index>(6 * i);
+      trial(r) = trial_x[i].x - rest(0);
+      trial(r + 1) = trial_x[i].y - rest(1);
+      trial(r + 2) = trial_x[i].z - rest(2);
+    }
+    s.step(pose, zero, zero, f1);
+  };
+  coupling::FlexibleStructure old(pad.structure, pose, no_gravity, h);
+  first_step(a);
+  first_step(old);
+  // c = -K_c (u - u_trial), K_c = S w w^T along the normal with the area weights.
+  const Eigen::VectorXd ua = displacements(a);
+  double gap = 0.0;
+  for (int j = 0; j < 3; ++j) {
+    const auto i = static_cast<Eigen::Index>(6 * contact.nodes[static_cast<std::size_t>(j)] + 2);
+    gap += contact.weights[static_cast<std::size_t>(j)] * (ua(i) - trial(i));
+  }
+  std::vector<Vec3> c(n, zero);
+  for (int j = 0; j < 3; ++j) {
+    c[static_cast<std::size_t>(contact.nodes[static_cast<std::size_t>(j)])] =
+        Vec3{0.0, 0.0, -contact.stiffness * contact.weights[static_cast<std::size_t>(j)] * gap};
+  }
+  ASSERT_GT(std::fabs(gap), 1e-9);  // the first step leaves a correction to carry
+  coupling::FlexibleStructure b(pad.structure, pose, no_gravity, h);
+  b.restart(pose, zero, zero, none);
+  b.predict(pose, zero, zero, none, trial_x, trial_v);
+  std::vector<Vec3> f1c(n), f0c(n), fec(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    f1c[i] = f1[i] + c[i];
+    f0c[i] = f0[i] + c[i];
+    fec[i] = fe[i] - c[i];
+  }
+  b.step(pose, zero, zero, f1c);
+  const double scale = ua.norm();
+  ASSERT_LT((displacements(b) - ua).norm(), 1e-10 * scale);  // the same state, no correction
+  for (coupling::FlexibleStructure* s : {&a, &old}) {
+    s->restart(pose, zero, zero, f0);
+    s->set_contact_linearisation(pose, {});
+    s->predict(pose, zero, zero, f0, trial_x, trial_v);
+  }
+  a.step(pose, zero, zero, fe, true);
+  old.step(pose, zero, zero, fe, false);
+  b.restart(pose, zero, zero, f0c);
+  b.predict(pose, zero, zero, f0c, trial_x, trial_v);
+  b.step(pose, zero, zero, fec);
+  const double fixed_error = (displacements(a) - displacements(b)).norm() / displacements(b).norm();
+  const double old_error = (displacements(old) - displacements(b)).norm() / displacements(b).norm();
+  std::printf("long step after a carried correction: relative difference from the soil's impulse "
+              "%.2e (long-step loads), %.2e (the correction kept in the end load)\n",
+              fixed_error, old_error);
+  // Round-off of two sparse solves (the Woodbury and the plain one) on a 1e-4 m field: 1e-9.
+  EXPECT_LT(fixed_error, 1e-9);
+  // The old end load keeps c in the step: an O(c / F) difference (measured ~1e-1 here).
+  EXPECT_GT(old_error, 1e-3);
 }
 
 }  // namespace

@@ -147,8 +147,14 @@ class FlexibleStructure {
   /// One trapezoidal step to the body's pose `end_pose` with the nodal forces `node_forces` and
   /// the body's accelerations at the end; returns the step's mean inertia reaction
   /// -(S_{n+1} - S_n)/dt (not applied to the body; a diagnostic).
+  ///
+  /// `long_step_loads` (multi-rate, docs/theory/coupling.md section 7): the loads are the long
+  /// step's reconstructed end loads 2/k sum - F_start; the restart's carried contact correction
+  /// (part of this step's start load) is then taken off the end load too, so that the step's
+  /// impulse h/2 (start + end) is the soil's own (dt times the trapezoids) and the correction
+  /// is not applied k times over (the k = 4 landing's instability). false: the single-rate step.
   BodyLoad step(const BodyPose& end_pose, Vec3 acceleration, Vec3 angular_acceleration,
-                const std::vector<Vec3>& node_forces);
+                const std::vector<Vec3>& node_forces, bool long_step_loads = false);
 
   /// World positions and velocities of every node at the last restart or step, with the body's
   /// pose then (attached nodes: the body's rigid field).
