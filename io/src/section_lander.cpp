@@ -193,9 +193,10 @@ void parse_lander(const std::optional<Value>& section, SceneBuilder& builder) {
   }
   if (const auto v = m.optional("multi_rate_steps")) {
     d.multi_rate_steps = static_cast<int>(v->as_int(1, 1000));
-    // Measured (docs/landing.md, multi-rate): at the flexible level k = 2 follows single rate on
-    // the lander's soil beds, k = 4 lets the soil-shell exchange grow without bound (the quick
-    // scene and the paper scene: ledger closure -0.98 .. -3.9, leg forces x 4-35).
+    // Measured (docs/landing.md, multi-rate; theory/coupling.md section 7): at the flexible level
+    // k = 2 follows single rate on the lander's soil beds; at k = 4 a footpad dish rings up (before
+    // b7ff460 without bound: ledger closure -0.98 .. -3.9, leg forces x 4-35; since, a slower
+    // loop whose closure still rises past 6e-3 in 0.1 s on the quick scene).
     if (d.fidelity == lander::LanderFidelity::flexible && d.multi_rate_steps > 2) {
       v->fail(fmt::format("multi_rate_steps {} at `fidelity: flexible`: above 2 the soil-shell "
                           "exchange is unstable on lander-scale soil beds (docs/landing.md, "
