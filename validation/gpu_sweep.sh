@@ -4,9 +4,12 @@
 # sensitivity and a second deposition, with the soil on the CUDA backend (touchdown_earth_drop
 # --backend cuda: deposition and landing on the GPU, the lander on the host); first, the session-4
 # rows: the flexible lander, the Eq. 6 paper-size bed, both, their checks and the lunar trend check
-# on its Eq. 6 bed (ONLY=s4_ runs only those).
+# on its Eq. 6 bed (ONLY=s4_ runs only those); before them the session-5 rows: the soil calibrated
+# against TJ-1 (unbonded, rolling resistance MU_R, rigid walls; ONLY=s5_ runs only those, and
+# MU_R=<value> must be given: a s5 row stops the script without it).
 #
 #   validation/gpu_sweep.sh OUTDIR          (on the device: validation/gpu_sweep.sh "$OUT")
+#   MU_R=0.4 ONLY=s5_ validation/gpu_sweep.sh "$OUT"    (the session-5 rows, calibrated mu_r 0.4)
 #
 # Builds build/validation-cuda (CUDA required, sm_90) unless its driver exists, then runs the list
 # below in priority order; a run starts only while BUDGET_S (default 420 s, counted from the start
@@ -38,9 +41,9 @@ log "gpu_sweep: $(git rev-parse --short HEAD 2>/dev/null) $(git status --porcela
 nvidia-smi --query-gpu=name,memory.total,driver_version --format=csv 2>&1 | tee -a "$OUTDIR/sweep.txt"
 
 D=$BUILD/validation/touchdown_earth_drop
-# A driver built before the session-4 options (--fidelity flexible, --no-strut-contacts) is stale:
-# rebuild it (incrementally) then too, or when REBUILD=1.
-if [[ ! -x $D || ${REBUILD:-0} == 1 ]] || ! "$D" --help 2>/dev/null | grep -q -- --no-strut-contacts; then
+# A driver built before the session-5 options (--rolling-friction; the session-4 ones with it) is
+# stale: rebuild it (incrementally) then too, or when REBUILD=1.
+if [[ ! -x $D || ${REBUILD:-0} == 1 ]] || ! "$D" --help 2>/dev/null | grep -q -- --pad-rolling-friction; then
   log "configure and build $BUILD (touchdown_earth_drop only)"
   cmake -S . -B "$BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DTOUCHDOWN_ENABLE_CUDA=ON \
     -DTOUCHDOWN_REQUIRE_CUDA=ON -DCMAKE_CUDA_ARCHITECTURES=90 -DTOUCHDOWN_BUILD_TESTS=OFF \
@@ -78,7 +81,7 @@ MATCHED_EB=1.485e8    # bed M = continuum M (65.7 MPa): two steps of E_b x conti
 XI1_NU=-0.5           # k_s = k_n
 MINDLIN_NU=-0.392857  # xi = (2 - nu) / (2 (1 - nu)) = 1.2143 at nu = 0.3
 
-echo "name,reading,radius_m,seed,step_fraction,bond_modulus_Pa,bond_poisson_ratio,rc,wall_s,particles,bonds,steps,peak_leg_force_kN,mean_max_pad_penetration_mm,max_pad_penetration_mm,max_com_descent_mm,max_buffer_stroke_mm,broken_bonds,max_closure,final_cabin_vz,max_particle_overlap_ratio_sampled,fidelity,bed_side_m,bed_depth_m,max_ledger_closure,peak_structure_strain_J,strut_contacts,peak_total_strut_force_kN" \
+echo "name,reading,radius_m,seed,step_fraction,bond_modulus_Pa,bond_poisson_ratio,rc,wall_s,particles,bonds,steps,peak_leg_force_kN,mean_max_pad_penetration_mm,max_pad_penetration_mm,max_com_descent_mm,max_buffer_stroke_mm,broken_bonds,max_closure,final_cabin_vz,max_particle_overlap_ratio_sampled,fidelity,bed_side_m,bed_depth_m,max_ledger_closure,peak_structure_strain_J,strut_contacts,peak_total_strut_force_kN,soil,rolling_friction,landing_time_s,porosity" \
   >"$OUTDIR/runs.csv"
 value() { grep -E "^$1:" "$2" 2>/dev/null | head -1 | cut -d: -f2- | tr -d ' []' | tr ',' ';'; }
 
@@ -89,7 +92,7 @@ run() {  # run NAME READING RADIUS SEED STEP_FRACTION SETTLE_TOLERANCE [extra dr
   left=$(( BUDGET_S - elapsed ))
   if (( left < MIN_RUN_S )); then
     log "skip $name: $left s of the budget left"
-    echo "$name,$reading,$radius,$seed,$fraction,,,skipped,,,,,,,,,,,,,,,,,,,," >>"$OUTDIR/runs.csv"
+    echo "$name,$reading,$radius,$seed,$fraction,,,skipped,,,,,,,,,,,,,,,,,,,,,,,," >>"$OUTDIR/runs.csv"
     return
   fi
   log "run $name ($reading, R = $radius m, seed $seed, step $fraction; $left s left)"
@@ -101,12 +104,110 @@ run() {  # run NAME READING RADIUS SEED STEP_FRACTION SETTLE_TOLERANCE [extra dr
     --csv "$OUTDIR/$name.csv" --summary "$y" "$@" ${EXTRA:-} >"$OUTDIR/$name.log" 2>&1
   rc=$?
   wall=$(awk "BEGIN{printf \"%.1f\", ($(date +%s%N) - $start) / 1e9}")
-  echo "$name,$reading,$radius,$seed,$fraction,$(value bond_modulus_Pa "$y"),$(value bond_poisson_ratio "$y"),$rc,$wall,$(value particles "$y"),$(value bonds "$y"),$(value steps "$y"),$(value peak_leg_force_kN "$y"),$(value mean_max_pad_penetration_mm "$y"),$(value max_pad_penetration_mm "$y"),$(value max_com_descent_mm "$y"),$(value max_buffer_stroke_mm "$y"),$(value broken_bonds "$y"),$(value max_closure "$y"),$(value final_cabin_vz "$y"),$(value max_particle_overlap_ratio_sampled "$y"),$(value fidelity "$y"),$(value bed_side_m "$y"),$(value bed_depth_m "$y"),$(value max_ledger_closure "$y"),$(value peak_structure_strain_J "$y"),$(value strut_contacts "$y"),$(value peak_total_strut_force_kN "$y")" \
+  echo "$name,$reading,$radius,$seed,$fraction,$(value bond_modulus_Pa "$y"),$(value bond_poisson_ratio "$y"),$rc,$wall,$(value particles "$y"),$(value bonds "$y"),$(value steps "$y"),$(value peak_leg_force_kN "$y"),$(value mean_max_pad_penetration_mm "$y"),$(value max_pad_penetration_mm "$y"),$(value max_com_descent_mm "$y"),$(value max_buffer_stroke_mm "$y"),$(value broken_bonds "$y"),$(value max_closure "$y"),$(value final_cabin_vz "$y"),$(value max_particle_overlap_ratio_sampled "$y"),$(value fidelity "$y"),$(value bed_side_m "$y"),$(value bed_depth_m "$y"),$(value max_ledger_closure "$y"),$(value peak_structure_strain_J "$y"),$(value strut_contacts "$y"),$(value peak_total_strut_force_kN "$y"),$(value soil "$y"),$(value rolling_friction "$y"),$(value landing_time_s "$y"),$(value porosity "$y")" \
     >>"$OUTDIR/runs.csv"
-  grep -E "^summary:|^bed:|^blow-up|^error|^invalid|unavailable" "$OUTDIR/$name.log" | tee -a "$OUTDIR/sweep.txt"
-  log "$name rc=$rc wall $wall s"
+  grep -E "^summary:|^bed:|^soil:|^blow-up|^punch-through|^non-finite|^error|^invalid|unavailable" "$OUTDIR/$name.log" | tee -a "$OUTDIR/sweep.txt"
+  log "$name rc=$rc wall $wall s$( ((rc == 4)) && echo ' (punch-through: a pad reached the floor; summary up to then)')"
   if (( rc == 5 )); then log "no usable CUDA device or a build without CUDA: stopping"; exit 5; fi
 }
+
+# Eq. 6 (paper; docs/validation.md "Domain"): D = alpha sqrt(M H / 1000), H = v^2 / (2 g) = 1.959 m,
+# M = 3000 kg: D = 1.018-1.940 m for alpha = 0.42-0.8. The domain chosen: depth D and margin D
+# beyond the pad rims (bed 8.729 x 8.729 x 1.940 m, ~222,000 spheres deposited), with alpha = 0.8:
+# D is the shock's propagation distance, which the bed must contain down and sideways, alpha of
+# this soil is unknown so the larger (conservative) end is taken, and it is the rule of the
+# project's other Eq. 6 beds (scenes/earth_validation.yaml 8.729 x 1.940 m; the lunar
+# scenes/lunar_4-0.yaml 8.395 x 1.772 m, 187,900 spheres, the paper's 190,200).
+EQ6_MARGIN=${EQ6_MARGIN:-1.940} EQ6_DEPTH=${EQ6_DEPTH:-1.940}
+MOON_MARGIN=${MOON_MARGIN:-1.772} MOON_DEPTH=${MOON_DEPTH:-1.772}  # D for 1000 kg at 4 m/s, g = 1.63
+MOON="--mass 1000 --speed 4 --gravity 1.63"
+# --- Session 5 rows (docs/validation.md, "Session 5: the soil calibrated against TJ-1"), first in
+# priority; run only them with ONLY=s5_. The soil: unbonded Table 1 spheres with rolling resistance
+# mu_r = MU_R (constant directional torque) from the triaxial calibration against TJ-1's 47.6 deg
+# (docs/verification/soil_calibration.md), on the sphere-sphere and sphere-wall pairs; the
+# lander-soil pair keeps Table 3's mu_s = 0.3, e_s = 0.1 and no rolling resistance; the beds are
+# deposited without rolling resistance (the same bed caches as the bonded rows: the same particle
+# positions) and mu_r is switched on for the landing; rigid floor and sides (the absorbing planes'
+# wave speeds come from the bonds). MU_R has no default: a s5 row stops the script without it.
+# Each comment: what the row tests, its estimated H100 wall time, and the PREDICTION written before
+# any run (the reasons in docs/validation.md). Wall times from the measured s4 rows: a row is the
+# bed's GPU deposition (~4 s at 220 k spheres, first row of a bed only) + ~6 s of host set-up and
+# sampling + 0.64 ms per landing step at 220 k spheres (S2 and S7 solved for these), the flexible
+# level +2.2 ms per step (S3 against S2); 0.25 s of drop = 4260 steps at 0.05 of Rayleigh.
+# The nine rows: ~140 s, ~280 s at twice that, inside the 420 s budget on an existing build.
+S5_SOIL="--no-bonds --rigid-walls"
+run5() {  # run5 NAME ...: a session-5 row (as run), refused without MU_R
+  [[ $1 =~ $ONLY ]] || return 0
+  (( BUDGET_S - ($(date +%s) - T0) < MIN_RUN_S )) && { run "$@"; return; }   # skipped by the budget
+  if [[ -z ${MU_R:-} ]]; then
+    log "stop: row $1 needs MU_R, the calibrated rolling friction (docs/verification/soil_calibration.md): e.g. MU_R=0.4 ONLY=s5_ $0 OUTDIR"
+    exit 6
+  fi
+  if ! [[ $MU_R =~ ^[0-9]*\.?[0-9]+([eE][-+]?[0-9]+)?$ ]]; then
+    log "stop: MU_R='$MU_R' is not a number >= 0"
+    exit 6
+  fi
+  run "$@"
+}
+geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.25 ""
+# C0 (~13 s) the calibrated soil on the Eq. 6 bed (s4_r45_eq6's set-up: R = 45 mm, seed 1, levelled,
+# 0.05 of Rayleigh, buffered, struts on), 0.25 s. PREDICTION: pad penetration 30-100 mm (best guess
+# 60), peak leg force 90-125 kN (best guess 105), the second stage crushing, COM descent 220-320 mm,
+# no rebound (cabin v_z at 0.25 s within +-0.3 m/s), landing time 0.05-0.12 s. Reason (Terzaghi with
+# Vesic's factors for a 0.45 m circular pad, gamma = 7.85 kN/m^3): at 47.6 deg N_gamma = 458, N_q =
+# 208, so q_ult = 0.5 gamma B N_gamma s_gamma + gamma z N_q s_q ~ 0.49 MPa + 3.4 MPa/m z: a pad
+# carries 77 kN at the surface and 90 kN at 25 mm, more than the 50 kN first stage; so the soil
+# stops the pads within a few cm once the shear is mobilised (a few % of B in a dense bed, more for
+# these soft grains: hence 30-100 mm) and the buffers must take the ~0.2 m of COM travel the
+# 57.7 kJ needs: both stages crush, as on the bonded bed, but the plastic soil returns nothing.
+run5 s5_r45_eq6_mu           calibrated 0.045 1 0.05 1e-5 $S5_SOIL --rolling-friction "${MU_R:-0}"
+# C1 (~12 s) the control: the same soil at mu_r = 0 (the old unbonded soil), same bed, 0.5 s.
+# PREDICTION: no punch-through on the 1.94 m bed but deep: pads 0.7-1.1 m (best guess 0.9 m), leg
+# force 30-50 kN (below the 50 kN first stage: the buffers hardly stroke), landing time 0.2-0.35 s,
+# no rebound. Reason: the same bearing model reproduces the unbonded lunar runs' 0.78 m with an
+# effective phi ~ 30 deg (N_q s_q = 29 against 436 at 47.6 deg); on Earth gamma is 6x larger and
+# the energy 7x (57.7 kJ + the weight's work): 4 pads give 15 kN + 145 kN/m z, stopping at ~1.0 m,
+# less as the rigid floor (then ~2 B below the pads) stiffens the bed. Should a pad reach the
+# floor, the driver stops with rc 4 and a "punch-through" diagnosis.
+geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.5 ""
+run5 s5_r45_eq6_mu0          mu_r0      0.045 1 0.05 1e-5 $S5_SOIL --rolling-friction 0
+geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.25 ""
+# C2 (~19 s) C0 at the flexible level (the paper's structural level). PREDICTION: within +-5 % of C0 in
+# force, +-3 % in penetration (S1/S0b and S3/S2 moved +2.6/-0.9 and -0.2/+0.8 %).
+run5 s5_r45_eq6_mu_flexible  calibrated 0.045 1 0.05 1e-5 $S5_SOIL --rolling-friction "${MU_R:-0}" --fidelity flexible --threads "$THREADS"
+geometry "$MOON_MARGIN" "$MOON_DEPTH" 1.0 "_moon"
+# C3 (~21 s) the lunar 4-0 (1000 kg, 4 m/s, g = 1.63, 1.0 s) on its Eq. 6 bed (s4_moon_r45_eq6's) with
+# the calibrated soil. PREDICTION: COM descent 100-300 mm (best guess 170; the paper ~450), pads
+# 100-300 mm, peak total force 60-150 kN (leg 15-40 kN: the buffers idle), landing time 0.05-0.2 s
+# of fast stopping (the paper ~0.6 s), no rebound (cabin v_z at 1.0 s within +-0.1 m/s). Reason:
+# with the bearing model that gives the unbonded 0.78 m at phi ~ 30 deg, the dominant depth term
+# N_q s_q grows 15x at 47.6 deg, so z ~ 0.78 / sqrt(15) = 0.20 m, 0.11 m with the N_gamma term
+# too; the paper's ~450 mm corresponds to phi ~ 33-36 deg in the same model (e.g. Terzaghi's local
+# shear, tan phi' = 2/3 tan 47.6 deg: 0.46 m). So a bed that really carries 47.6 deg is predicted
+# to stop the lander at about half the paper's depth or less.
+run5 s5_moon_r45_eq6_mu      calibrated 0.045 1 0.05 1e-5 $S5_SOIL --rolling-friction "${MU_R:-0}" $MOON
+geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.25 ""
+# C4 (~12 s) time-step check of C0 at 0.025 of Rayleigh (the validation's sensitivity requirement).
+# PREDICTION: within 3 % of C0 in penetration and COM descent, 7 % in the peak force (the bonded
+# checks: 1-3 % and up to 7 % for the contact-scale peak); the constant-torque model's chatter is a
+# per-step sign flip, so it is the quantity most likely to move with the step.
+run5 s5_r45_eq6_mu_dt025     calibrated 0.045 1 0.025 1e-5 $S5_SOIL --rolling-friction "${MU_R:-0}"
+# C5 (~7 s) particle size: R = 60 mm on the Eq. 6 bed (~93 k spheres). PREDICTION: within 20 % of
+# C0 in penetration, 0 to +20 % in force (the bonded beds: 60 mm was 20 % high in force, -11 % in
+# penetration): the 0.45 m pad spans 3.75 diameters at 60 mm against 5 at 45 mm, so its shear
+# mechanism is resolved more coarsely; the friction angle of the packing itself should not change.
+# (R = 35 mm, ~470 k spheres, ~30 s, was left out: its CPU dry run would need a 37 k-sphere tiny
+# bed, ~10 min on the shared machine, and the bonded R = 35/45 pair already showed 45 mm converged.)
+run5 s5_r60_eq6_mu           calibrated 0.060 1 0.05 1e-5 $S5_SOIL --rolling-friction "${MU_R:-0}"
+# C6 (~13 s) bed-to-bed scatter: C0 on the second deposition. PREDICTION: within 8 % of C0 in force
+# and penetration (the bonded Eq. 6 pair: 4-5 %; the unbonded soil's peak is set by the grain
+# skeleton under the pad, more random than the bonded skeleton).
+run5 s5_r45_eq6_mu_seed2     calibrated 0.045 2 0.05 1e-5 $S5_SOIL --rolling-friction "${MU_R:-0}"
+geometry "$MOON_MARGIN" "$MOON_DEPTH" 1.0 "_moon"
+# C7 (~17 s) the lunar control: C3 at mu_r = 0 through this driver (the paper scene with the same
+# unbonded soil gave 777 mm on its own bed with touchdown run, docs/landing.md). PREDICTION: COM
+# descent 650-900 mm, pads 0.75-1.0 m, peak total force 40-60 kN.
+run5 s5_moon_r45_eq6_mu0     mu_r0      0.045 1 0.05 1e-5 $S5_SOIL --rolling-friction 0 $MOON
 
 # --- Session 4 rows (docs/validation.md, "Pending GPU rows (session 4)"), first in priority; run
 # only them with ONLY='s4_'. Each comment: what the row tests, then the PREDICTION made before any
@@ -119,17 +220,7 @@ run() {  # run NAME READING RADIUS SEED STEP_FRACTION SETTLE_TOLERANCE [extra dr
 # at 0.025; GPU deposition 0.6 s for 41 k spheres) and the paper scene (188 k spheres 0.81 ms/step;
 # the 13 FEM structures in parallel +1.9 ms/step, docs/landing.md): ~120 s for the nine, ~240 s
 # at twice that; with the twelve rows below (46 s measured) inside the 420 s budget.
-#
-# Eq. 6 (paper; docs/validation.md "Domain"): D = alpha sqrt(M H / 1000), H = v^2 / (2 g) = 1.959 m,
-# M = 3000 kg: D = 1.018-1.940 m for alpha = 0.42-0.8. The domain chosen: depth D and margin D
-# beyond the pad rims (bed 8.729 x 8.729 x 1.940 m, ~222,000 spheres deposited), with alpha = 0.8:
-# D is the shock's propagation distance, which the bed must contain down and sideways, alpha of
-# this soil is unknown so the larger (conservative) end is taken, and it is the rule of the
-# project's other Eq. 6 beds (scenes/earth_validation.yaml 8.729 x 1.940 m; the lunar
-# scenes/lunar_4-0.yaml 8.395 x 1.772 m, 187,900 spheres, the paper's 190,200).
-EQ6_MARGIN=${EQ6_MARGIN:-1.940} EQ6_DEPTH=${EQ6_DEPTH:-1.940}
-MOON_MARGIN=${MOON_MARGIN:-1.772} MOON_DEPTH=${MOON_DEPTH:-1.772}  # D for 1000 kg at 4 m/s, g = 1.63
-MOON="--mass 1000 --speed 4 --gravity 1.63"
+
 geometry "${MARGIN:-0.5}" "${DEPTH:-0.8}" 0.15 ""
 # S0a (~3 s) row 1's model (footpads only) on this build. PREDICTION: row 1 to every printed digit (116.0 kN,
 # 169.7 / 224.4 mm, 2049 broken bonds): the same code path, and the GPU reproduced the CPU bitwise.

@@ -5,10 +5,24 @@
 # footpads as its mesh walls, multibody lander on the host). Prints the wall time of each stage;
 # the landing's series and ledger are copied to $OUT.
 #   BUILD=build/dev cuda/scripts/paper_scene.sh [scene]   (default scenes/lunar_4-0.yaml)
+#   MU_R=0.4 BUILD=build/dev cuda/scripts/paper_scene.sh scenes/lunar_4-0_calibrated.yaml
 set -u
 OUT=${OUT:-$PWD/device_out}
 BUILD=${BUILD:-build/dev}
 SCENE=${1:-scenes/lunar_4-0.yaml}
+# A scene of the calibrated soil (a line tagged CALIBRATED_MU_R, e.g. scenes/lunar_4-0_calibrated.yaml)
+# needs MU_R, the calibrated rolling friction: the script writes scenes/<stem>_mu<MU_R>.yaml with that
+# line's value replaced (beside the original, so the relative bed path holds) and runs that copy.
+if grep -q CALIBRATED_MU_R "$SCENE"; then
+  if ! [[ ${MU_R:-} =~ ^[0-9]*\.?[0-9]+([eE][-+]?[0-9]+)?$ ]]; then
+    echo "paper_scene.sh: $SCENE is a calibrated-soil scene: give MU_R=<calibrated rolling friction, a number >= 0> (docs/validation.md, \"Session 5\")" >&2
+    exit 6
+  fi
+  COPY="${SCENE%.yaml}_mu${MU_R}.yaml"
+  sed -E "s/^( *rolling_friction: *)[0-9.eE+-]+( *# *CALIBRATED_MU_R).*$/\1${MU_R}\2 (set by paper_scene.sh from MU_R)/" "$SCENE" >"$COPY"
+  grep -n CALIBRATED_MU_R "$COPY"
+  SCENE=$COPY
+fi
 STEM=$(basename "$SCENE" .yaml)
 RUN_DIR=${RUN_DIR:-/tmp/touchdown_paper_scene}
 mkdir -p "$OUT" beds "$RUN_DIR"
