@@ -154,9 +154,9 @@ geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.25 ""
 # 0.05 of Rayleigh, buffered, struts on), 0.25 s. PREDICTION: pad penetration 30-100 mm (best guess
 # 60), peak leg force 90-125 kN (best guess 105), the second stage crushing, COM descent 220-320 mm,
 # no rebound (cabin v_z at 0.25 s within +-0.3 m/s), landing time 0.05-0.12 s. Reason (Terzaghi with
-# Vesic's factors for a 0.45 m circular pad, gamma = 7.85 kN/m^3): at 47.6 deg N_gamma = 458, N_q =
-# 208, so q_ult = 0.5 gamma B N_gamma s_gamma + gamma z N_q s_q ~ 0.49 MPa + 3.4 MPa/m z: a pad
-# carries 77 kN at the surface and 90 kN at 25 mm, more than the 50 kN first stage; so the soil
+# Vesic's factors for a 0.45 m circular pad, gamma = 7.85 kN/m^3): at 47.6 deg N_gamma = 456, N_q =
+# 207, so q_ult = 0.5 gamma B N_gamma s_gamma + gamma z N_q s_q ~ 0.49 MPa + 3.4 MPa/m z: a pad
+# carries 78 kN at the surface and 90 kN at 25 mm, more than the 50 kN first stage; so the soil
 # stops the pads within a few cm once the shear is mobilised (a few % of B in a dense bed, more for
 # these soft grains: hence 30-100 mm) and the buffers must take the ~0.2 m of COM travel the
 # 57.7 kJ needs: both stages crush, as on the bonded bed, but the plastic soil returns nothing.
@@ -182,7 +182,7 @@ geometry "$MOON_MARGIN" "$MOON_DEPTH" 1.0 "_moon"
 # of fast stopping (the paper ~0.6 s), no rebound (cabin v_z at 1.0 s within +-0.1 m/s). Reason:
 # with the bearing model that gives the unbonded 0.78 m at phi ~ 30 deg, the dominant depth term
 # N_q s_q grows 15x at 47.6 deg, so z ~ 0.78 / sqrt(15) = 0.20 m, 0.11 m with the N_gamma term
-# too; the paper's ~450 mm corresponds to phi ~ 33-36 deg in the same model (e.g. Terzaghi's local
+# too; the paper's ~450 mm corresponds to phi = 36 deg in the same model (e.g. Terzaghi's local
 # shear, tan phi' = 2/3 tan 47.6 deg: 0.46 m). So a bed that really carries 47.6 deg is predicted
 # to stop the lander at about half the paper's depth or less.
 run5 s5_moon_r45_eq6_mu      calibrated 0.045 1 0.05 1e-5 $S5_SOIL --rolling-friction "${MU_R:-0}" $MOON
