@@ -50,9 +50,9 @@ def main():
     parser.add_argument('stems', nargs='+')
     parser.add_argument('--plot')
     args = parser.parse_args()
-    print('| run | spheres | dt (s) | peak leg force raw / 5 ms (kN) | pad penetration mean of legs / max leg (mm) '
+    print('| run | soil | spheres | dt (s) | peak leg force raw / 5 ms (kN) | pad penetration mean of legs / max leg (mm) '
           '| COM descent (mm) | buffer strokes (mm) | crush / soil dissipated (kJ) | broken bonds | closure | wall (s) |')
-    print('|---|---|---|---|---|---|---|---|---|---|---|')
+    print('|---|---|---|---|---|---|---|---|---|---|---|---|')
     series = {}
     for stem in args.stems:
         s = read_summary(stem + '.yaml')
@@ -61,7 +61,11 @@ def main():
         smooth = max(moving_average_peak(d['time'], d[f'leg{k}_fz'], WINDOW_S) for k in range(4))
         pen = [float(x) for x in s['max_pad_penetration_mm'].strip('[]').split(',')]
         strokes = [float(x) for x in s['max_buffer_stroke_mm'].strip('[]').split(',')]
-        print(f"| {stem.split('/')[-1]} | {s['particles']} | {float(s['time_step_s']):.2e} | "
+        # The soil (summaries since session 5 say it; older ones are of the bonded bed).
+        soil = s.get('soil', 'bonded')
+        if float(s.get('rolling_friction', '0')) > 0.0:
+            soil += f", mu_r {float(s['rolling_friction']):g}"
+        print(f"| {stem.split('/')[-1]} | {soil} | {s['particles']} | {float(s['time_step_s']):.2e} | "
               f"{float(s['peak_leg_force_kN']):.1f} / {smooth / 1e3:.1f} | "
               f"{float(s['mean_max_pad_penetration_mm']):.1f} / {max(pen):.1f} | "
               f"{float(s['max_com_descent_mm']):.1f} | {min(strokes):.0f}-{max(strokes):.0f} | "
