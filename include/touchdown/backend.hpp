@@ -140,6 +140,19 @@ class Backend {
   /// The parallel bonds of the scene in ascending (i, j) order, with their current state. A
   /// backend without bonds returns none.
   virtual std::vector<BondSnapshot> read_bonds() const { return {}; }
+  /// Changes the translation velocity of plane `plane` (index into Scene::planes), m/s: from the
+  /// next step on the plane moves on from its current position at `velocity` (the position stays
+  /// continuous; Plane::velocity of the scene is only its initial velocity). For servo-controlled
+  /// walls (a triaxial test). Throws InvalidSceneError for a plane that does not exist, a
+  /// non-finite velocity, or an absorbing plane (Scene::absorbing_boundary.planes: its boundary
+  /// particles are captured against a fixed plane). Backends without it (the CUDA backend today)
+  /// throw BackendUnavailableError. Not kept by run files: a restart from a frame takes the planes
+  /// of its new scene (positions and velocities as that scene gives them).
+  virtual void set_plane_velocity(std::size_t plane, const Vec3& velocity) {
+    (void)plane;
+    (void)velocity;
+    throw BackendUnavailableError(name() + ": changing a plane's velocity is not supported by this backend");
+  }
   /// Moves triangle-mesh wall `mesh` (index into Scene::meshes): its vertices are at `positions`
   /// with velocities `velocities` (m, m/s, one per vertex) at every force evaluation from the next
   /// step on, until changed. A coupled solver sets the state of t_{n+1} before advance(1).
