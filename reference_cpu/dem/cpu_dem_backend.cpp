@@ -50,6 +50,12 @@ CpuDemSimulation::CpuDemSimulation(const Scene& input, const BackendOptions& opt
   for (const PairProperties& p : pair_table_) rolling_enabled_ |= p.rolling_friction > 0.0;
   planes_ = scene.planes;
   plane_states_.resize(planes_.size());
+  plane_anchor_.resize(planes_.size());
+  plane_anchor_step_.assign(planes_.size(), 0);
+  for (std::size_t k = 0; k < planes_.size(); ++k) plane_anchor_[k] = planes_[k].point;
+  plane_point_at_build_.assign(planes_.size(), Vec3{});
+  absorbing_plane_.assign(planes_.size(), false);
+  for (int k : scene.absorbing_boundary.planes) absorbing_plane_[static_cast<std::size_t>(k)] = true;
   plane_forces_.assign(planes_.size(), Vec3{});
   rayleigh_time_step_ = rayleigh_time_step(scene);
   meshes_ = MeshWallSet(scene);
@@ -80,6 +86,8 @@ CpuDemSimulation::CpuDemSimulation(const Scene& input, const BackendOptions& opt
   pair_blocks_.resize(block_count());
   gather_blocks_.resize(block_count());
   plane_force_blocks_.assign(block_count() * planes_.size(), Vec3{});
+  plane_dissipative_blocks_.assign(2 * block_count() * planes_.size(), Vec3{});
+  plane_dissipative_.assign(2 * planes_.size(), Vec3{});
 
   // Setup: the forces at t = 0 with the initial velocities; the history does not advance.
   update_plane_states();
@@ -160,11 +168,42 @@ double CpuDemSimulation::kick_and_drift(std::int64_t& first_non_finite) {
 }
 
 void CpuDemSimulation::update_plane_states() {
-  const double t = time();
   for (std::size_t k = 0; k < planes_.size(); ++k) {
-    plane_states_[k].point = planes_[k].point + t * planes_[k].velocity;
+    // (step - 0) dt is time(): bitwise the former point + t velocity for a plane never changed.
+    const double t = static_cast<double>(step_ - plane_anchor_step_[k]) * dt_;
+    plane_states_[k].point = plane_anchor_[k] + t * planes_[k].velocity;
     plane_states_[k].normal = planes_[k].normal;
   }
+}
+
+void CpuDemSimulation::set_plane_velocity(std::size_t plane, const Vec3& velocity) {
+  if (plane >= planes_.size()) {
+    throw InvalidSceneError(fmt::format("set_plane_velocity: planes[{}] does not exist (the scene "
+                                        "has {} planes)",
+                                        plane, planes_.size()));
+  }
+  if (!all_finite(component_sum(velocity))) {
+    throw InvalidSceneError(fmt::format("set_plane_velocity: planes[{}] (\"{}\"): the velocity "
+                                        "({}, {}, {}) is not finite",
+                                        plane, planes_[plane].name, velocity.x, velocity.y,
+                                        velocity.z));
+  }
+  if (absorbing_plane_[plane]) {
+    throw InvalidSceneError(fmt::format(
+        "set_plane_velocity: planes[{}] (\"{}\") is an absorbing plane "
+        "(absorbing_boundary.planes); its boundary particles are captured against a fixed plane",
+        plane, planes_[plane].name));
+  }
+  const Vec3 change = velocity - planes_[plane].velocity;
+  plane_anchor_[plane] = plane_states_[plane].point;
+  plane_anchor_step_[plane] = step_;
+  planes_[plane].velocity = velocity;
+  // The rates of the current step, which the trapezoid of the next step uses, with the new
+  // velocity: the plane's power -F_plane . V, and the N . V, F_t . V parts of the dissipation
+  // (gather_rows). The particle-velocity parts do not change.
+  wall_power_ -= dot(plane_forces_[plane], change);
+  normal_damping_rate_ += dot(plane_dissipative_[2 * plane], change);
+  tangential_rate_ += dot(plane_dissipative_[2 * plane + 1], change);
 }
 
 bool CpuDemSimulation::rebuild_due(double max_displacement_squared) const {
@@ -172,9 +211,11 @@ bool CpuDemSimulation::rebuild_due(double max_displacement_squared) const {
   const double half_skin = 0.5 * skin_;
   if (max_displacement_squared > half_skin * half_skin) return true;
   // A plane that moved half the skin could reach a particle that was not a candidate.
-  const double elapsed = static_cast<double>(step_ - step_at_build_) * dt_;
-  for (const Plane& plane : planes_) {
-    if (norm(plane.velocity) * elapsed > half_skin) return true;
+  // Its actual displacement counts: set_plane_velocity() may have changed its velocity since.
+  for (std::size_t k = 0; k < planes_.size(); ++k) {
+    if (squared_norm(plane_states_[k].point - plane_point_at_build_[k]) > half_skin * half_skin) {
+      return true;
+    }
   }
   return false;
 }
@@ -221,6 +262,7 @@ void CpuDemSimulation::rebuild() {
   if (rolling_enabled_) rolling_torques_.resize(pairs_.size());
   bonds_.attach(pairs_);
   position_at_build_ = position_;
+  for (std::size_t k = 0; k < planes_.size(); ++k) plane_point_at_build_[k] = plane_states_[k].point;
   step_at_build_ = step_;
   ++rebuilds_;
 }
@@ -400,7 +442,8 @@ struct GatherArrays {
 /// Gather and final kick of rows [begin, end); partial sums into `block_totals`, partial plane
 /// forces into `plane_force`.
 void gather_rows(const GatherArrays a, std::size_t begin, std::size_t end, double history_dt,
-                 double half_step, Vec3* plane_force, GatherBlockTotals& block_totals) {
+                 double half_step, Vec3* plane_force, Vec3* plane_dissipative,
+                 GatherBlockTotals& block_totals) {
   GatherBlockTotals totals;
   for (std::size_t i = begin; i < end; ++i) {
     Vec3 spring_force;       // sum of the Hertz spring forces on i
@@ -474,6 +517,8 @@ void gather_rows(const GatherArrays a, std::size_t begin, std::size_t end, doubl
       totals.tangential_rate += dot(r.tangential_force, plane_velocity);
       totals.wall_power += dot(wall_force, plane_velocity);
       plane_force[k] -= wall_force;
+      plane_dissipative[2 * k] += d;
+      plane_dissipative[2 * k + 1] += r.tangential_force;
       totals.normal_elastic += r.normal_elastic_energy;
       totals.tangential_elastic += r.tangential_elastic_energy;
       totals.tangential_damping_work += r.tangential_damping_work;
@@ -551,6 +596,7 @@ void CpuDemSimulation::gather_and_kick(double history_dt, double half_step) {
   const std::size_t n = position_.size();
   const std::size_t plane_count = planes_.size();
   std::fill(plane_force_blocks_.begin(), plane_force_blocks_.end(), Vec3{});
+  std::fill(plane_dissipative_blocks_.begin(), plane_dissipative_blocks_.end(), Vec3{});
   GatherArrays a{};
   a.position = position_.data();
   a.velocity = velocity_.data();
@@ -585,6 +631,7 @@ void CpuDemSimulation::gather_and_kick(double history_dt, double half_step) {
     const std::size_t begin = static_cast<std::size_t>(b) * kBlockSize;
     gather_rows(a, begin, std::min(n, begin + kBlockSize), history_dt, half_step,
                 plane_force_blocks_.data() + static_cast<std::size_t>(b) * plane_count,
+                plane_dissipative_blocks_.data() + 2 * static_cast<std::size_t>(b) * plane_count,
                 gather_blocks_[static_cast<std::size_t>(b)]);
   };
   if (!parallel()) {
@@ -631,6 +678,13 @@ void CpuDemSimulation::gather_and_kick(double history_dt, double half_step) {
     Vec3 sum;
     for (std::size_t b = 0; b < pair_blocks_.size(); ++b) sum += plane_force_blocks_[b * plane_count + k];
     plane_forces_[k] = sum;
+    Vec3 damping, tangential;
+    for (std::size_t b = 0; b < pair_blocks_.size(); ++b) {
+      damping += plane_dissipative_blocks_[(b * plane_count + k) * 2];
+      tangential += plane_dissipative_blocks_[(b * plane_count + k) * 2 + 1];
+    }
+    plane_dissipative_[2 * k] = damping;
+    plane_dissipative_[2 * k + 1] = tangential;
   }
 
   // Energy ledger: trapezoidal rule over the full-step powers (exact bookkeeping of velocity

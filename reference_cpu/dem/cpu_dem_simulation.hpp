@@ -127,6 +127,10 @@ class CpuDemSimulation final : public Backend {
     return capsules_.contacts();
   }
   std::vector<BondSnapshot> read_bonds() const override { return bonds_.snapshot(); }
+  /// Backend::set_plane_velocity: the plane moves on from its current point at `velocity`; the
+  /// ledger's rates at the current step are re-taken with the new velocity, so that the
+  /// trapezoid over the next step books the work of the plane as it now moves.
+  void set_plane_velocity(std::size_t plane, const Vec3& velocity) override;
 
   MemoryUsage memory_usage() const;
   int threads() const { return threads_; }
@@ -180,6 +184,12 @@ class CpuDemSimulation final : public Backend {
   bool rolling_enabled_ = false;
   std::vector<Plane> planes_;
   std::vector<PlaneState> plane_states_;
+  /// A plane's point is plane_anchor_[k] + (step - plane_anchor_step_[k]) dt velocity: the scene's
+  /// point at step 0, re-anchored where set_plane_velocity() changes the velocity.
+  std::vector<Vec3> plane_anchor_;
+  std::vector<std::int64_t> plane_anchor_step_;
+  std::vector<Vec3> plane_point_at_build_;  ///< plane points at the last neighbour build
+  std::vector<bool> absorbing_plane_;       ///< planes of Scene::absorbing_boundary
   double rayleigh_time_step_ = 0.0;
 
   // Particle state (structure of arrays, particle order = identity).
@@ -206,6 +216,11 @@ class CpuDemSimulation final : public Backend {
   std::vector<PairBlockTotals> pair_blocks_;
   std::vector<GatherBlockTotals> gather_blocks_;
   std::vector<Vec3> plane_force_blocks_;  ///< block-major partial plane forces
+  /// Block-major partial sums, per plane, of the normal damping forces (2k) and tangential forces
+  /// (2k+1) of its contacts on the particles: what set_plane_velocity() needs to re-take the
+  /// dissipation rates with a new plane velocity.
+  std::vector<Vec3> plane_dissipative_blocks_;
+  std::vector<Vec3> plane_dissipative_;
   std::vector<Vec3> plane_forces_;
   MeshWallSet meshes_;  ///< triangle-mesh walls (mesh_wall_set.hpp)
   CapsuleWallSet capsules_;  ///< capsule (beam) walls (capsule_wall_set.hpp)

@@ -50,3 +50,6 @@ if(TARGET touchdown_backends)
 else()
   target_compile_definitions(dem_backend_api_test PRIVATE TOUCHDOWN_TEST_FACTORY=0)
 endif()
+# Backend::set_plane_velocity on the CPU reference: continuity, the energy ledger, errors.
+touchdown_add_test(NAME dem_plane_velocity_test SOURCES plane_velocity_test.cpp
+                   LIBS touchdown_dem_test_support)
