@@ -18,6 +18,15 @@
 // options (--bond-modulus, --bond-poisson-ratio, --bond-radius-multiplier) give the candidate
 // readings of the paper's garbled Eq. 2 (docs/validation.md, "Readings of the bond law") through
 // the existing ParallelBondSettings; unset, the bonds take the soil's E and nu (the default).
+//
+// The soil calibrated against TJ-1 (docs/validation.md, "Session 5"): --no-bonds --rigid-walls
+// --rolling-friction MU_R gives the spheres rolling resistance (constant directional torque,
+// Material::rolling_friction) sphere-sphere and sphere-wall (the box is of the soil's own
+// material); the lander-soil pair keeps the paper's Table 3 values (mu_s = 0.3, e_s = 0.1) with
+// no rolling resistance unless --pad-rolling-friction says otherwise. The bed is deposited without
+// rolling resistance (a constant-torque model has no static rest state) and it is switched on for
+// the landing; the bed cache is therefore shared with the bonded runs. A pad that reaches the
+// floor stops the run with a diagnosis (exit code 4, summary written up to then).
 
 #include <algorithm>
 #include <array>
@@ -72,6 +81,13 @@ struct Options {
   double tensile_strength = 1.2e6;
   double shear_strength = 0.3e6;
   double gap_tolerance = 0.02;  ///< bond creation: gap <= this x mean radius
+  /// Rolling resistance of the soil (constant directional torque; Material::rolling_friction),
+  /// on the soil material and so on the sphere-sphere and sphere-wall pairs; 0 (default) is off,
+  /// the runs before session 5 bitwise. Switched on after the deposition (see make_bed).
+  double rolling_friction = 0.0;
+  /// Rolling resistance of the lander-soil pair (pads, struts): 0 by default, the paper's
+  /// Table 3 pair has none (without this override the pair would take the mean, mu_r / 2).
+  double pad_rolling_friction = 0.0;
   bool bonds = true;
   bool absorbing = true;
   // The domain: one bed under the whole lander.
@@ -277,6 +293,25 @@ int run(const Options& o) {
   if (o.precision == "mixed" && o.backend != "cuda") {
     throw InvalidSceneError("--precision mixed needs --backend cuda (the CPU reference is double only)");
   }
+  if (!(o.rolling_friction >= 0.0 && std::isfinite(o.rolling_friction))) {
+    throw InvalidSceneError(fmt::format("--rolling-friction {} must be a finite number >= 0 (0: off)", o.rolling_friction));
+  }
+  if (!(o.pad_rolling_friction >= 0.0 && std::isfinite(o.pad_rolling_friction))) {
+    throw InvalidSceneError(
+        fmt::format("--pad-rolling-friction {} must be a finite number >= 0 (0: off, the paper's pair)", o.pad_rolling_friction));
+  }
+  if (!(o.duration > 0.0 && std::isfinite(o.duration))) {
+    throw InvalidSceneError(fmt::format("--duration {} must be > 0 s", o.duration));
+  }
+  if (!(o.step_fraction > 0.0 && o.step_fraction <= 0.5)) {
+    throw InvalidSceneError(fmt::format("--step-fraction {} must be in (0, 0.5] of the Rayleigh step", o.step_fraction));
+  }
+  if (!(o.radius > 0.0 && std::isfinite(o.radius))) {
+    throw InvalidSceneError(fmt::format("--radius {} must be > 0 m", o.radius));
+  }
+  if (!(o.depth > 0.0 && std::isfinite(o.depth)) || !(o.margin >= 0.0 && std::isfinite(o.margin))) {
+    throw InvalidSceneError(fmt::format("--depth {} must be > 0 m and --margin {} >= 0 m", o.depth, o.margin));
+  }
   if (o.bond_modulus < 0.0 || !std::isfinite(o.bond_modulus)) {
     throw InvalidSceneError(fmt::format("--bond-modulus {} must be > 0 (or 0: the soil's E)", o.bond_modulus));
   }
@@ -345,12 +380,17 @@ int run(const Options& o) {
 
   // The landing scene: the settled bed, steel pads (material 2) with the Table 3 lander-soil pair.
   Scene soil = levelled;
+  // The soil's rolling resistance is switched on here, after the deposition (the bed was
+  // deposited and cached without it): the soil (0) and the box walls (1, the soil's own material).
+  soil.materials[0].rolling_friction = o.rolling_friction;
+  soil.materials[1].rolling_friction = o.rolling_friction;
   soil.materials.push_back(steel_material());
   MaterialPairOverride lander_soil;
   lander_soil.material_a = 0;
   lander_soil.material_b = 2;
   lander_soil.friction = 0.3;
   lander_soil.restitution = 0.1;
+  lander_soil.rolling_friction = o.pad_rolling_friction;  // Table 3 gives none
   soil.pair_overrides.push_back(lander_soil);
   soil.gravity = {0.0, 0.0, -o.gravity};
   soil.safety.max_overlap_fraction = o.max_overlap;
@@ -366,8 +406,9 @@ int run(const Options& o) {
   }
   if (o.absorbing) {
     if (!o.bonds) {
-      throw InvalidSceneError("--no-bonds with absorbing planes: the wave speeds are computed from "
-                              "the bonds; add --rigid-walls");
+      throw InvalidSceneError("--no-bonds with absorbing planes: the planes' wave speeds are computed from "
+                              "the bonds, and an unbonded bed's depend on the confining pressure; add "
+                              "--rigid-walls (docs/validation.md, \"Session 5\")");
     }
     soil.absorbing_boundary.planes = {0, 1, 2, 3, 4};  // floor and the four sides
   }
@@ -416,7 +457,8 @@ int run(const Options& o) {
   if (!o.csv.empty()) {
     csv.open(o.csv);
     csv << "time,leg0_fz,leg1_fz,leg2_fz,leg3_fz,total_fz,cabin_vz,com_descent,pen0,pen1,pen2,pen3,"
-           "stroke0,stroke1,stroke2,stroke3,buffer_force0,buffer_crush_work,broken_bonds,closure,strut_fz_total\n";
+           "stroke0,stroke1,stroke2,stroke3,buffer_force0,buffer_crush_work,broken_bonds,closure,strut_fz_total,"
+           "soil_bonded,rolling_friction\n";
   }
   std::array<double, 4> contact_height{};
   std::array<bool, 4> touched{};
@@ -431,11 +473,34 @@ int run(const Options& o) {
   const auto steps = static_cast<std::int64_t>(std::ceil(o.duration / soil.time.step));
   const std::int64_t report = std::max<std::int64_t>(1, steps / 20);
   const int buffer_count = o.fidelity == "rigid" ? 0 : 4;
+  // A pad within one largest sphere diameter of the floor is pressing on the last layer: the soil
+  // has not carried the lander on this bed (the old unbonded runs punched through small patches).
+  // The run stops there with a diagnosis (exit code 4) instead of landing on the box floor.
+  const double floor_guard = -o.depth + 2.0 * (1.0 + o.radius_spread) * o.radius;
+  std::string stop_reason;
+  int stop_code = 0;
+  std::int64_t steps_done = 0;
   for (std::int64_t n = 1; n <= steps; ++n) {
     const coupling::LandingSample& s = landing.advance(1);
+    steps_done = n;
     const mbd::MultibodySystem& bodies = landing.simulation().bodies();
+    bool finite = std::isfinite(s.impact_depth) && std::isfinite(s.cabin_velocity.z);
+    for (std::size_t k = 0; k < 4; ++k) finite = finite && std::isfinite(norm(s.leg_force[k]));
+    if (!finite) {
+      stop_reason = fmt::format("non-finite landing sample at t = {:.5f} s (leg force, COM descent or cabin "
+                                "velocity): the coupled run blew up", s.time);
+      stop_code = 3;
+      break;
+    }
     for (std::size_t k = 0; k < 4; ++k) {
       const double low = lowest_pad_point(landing, static_cast<int>(k));
+      if (low < floor_guard && stop_code == 0) {
+        stop_reason = fmt::format("punch-through: leg {}'s footpad reached z = {:.4f} m at t = {:.5f} s, within one "
+                                  "largest sphere diameter of the box floor (z = {:.3f} m; bed {:.3f} m deep): the "
+                                  "soil does not carry the lander on this bed",
+                                  k, low, s.time, -o.depth, o.depth);
+        stop_code = 4;
+      }
       if (!touched[k] && norm(s.leg_force[k]) > 0.0) {
         touched[k] = true;
         contact_height[k] = low;
@@ -467,15 +532,16 @@ int run(const Options& o) {
     if (csv && (n % 4 == 0 || n == steps)) {
       const coupling::CoupledEnergy ce = landing.simulation().energy();
       csv << fmt::format("{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},"
-                         "{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{},{:.3e},{:.6e}\n",
+                         "{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{},{:.3e},{:.6e},{},{:g}\n",
                          s.time, s.leg_force[0].z, s.leg_force[1].z, s.leg_force[2].z, s.leg_force[3].z,
                          s.total_force.z, s.cabin_velocity.z, s.impact_depth, pen[0], pen[1], pen[2],
                          pen[3], s.buffer_stroke[0], s.buffer_stroke[1], s.buffer_stroke[2],
                          s.buffer_stroke[3],
                          buffer_count > 0 ? bodies.buffer_output(model.legs[0].buffer).force : 0.0,
                          ce.bodies.buffer_crush_work, ce.soil.broken_bonds, s.closure_error,
-                         s.total_strut_force.z);
+                         s.total_strut_force.z, o.bonds ? 1 : 0, o.rolling_friction);
     }
+    if (stop_code != 0) break;
     if (n % report == 0) {
       max_overlap_seen = std::max(max_overlap_seen,
                                   largest_overlap_ratio(landing.simulation().soil().read_particles().particles));
@@ -490,6 +556,7 @@ int run(const Options& o) {
     }
   }
 
+  if (stop_code != 0) std::fprintf(stderr, "%s\n", stop_reason.c_str());
   const coupling::LandingSummary& sum = landing.summary();
   const coupling::LandingSample& last = landing.last();
   const coupling::CoupledEnergy ce = landing.simulation().energy();
@@ -509,6 +576,10 @@ int run(const Options& o) {
                       o.bond_poisson_ratio >= -1.0 ? o.bond_poisson_ratio : o.poisson_ratio,
                       o.bond_radius_multiplier);
   text += fmt::format("bond_contact_in_parallel: {}\n", o.bond_contact_in_parallel);
+  // The soil as run: bonded or not, its rolling resistance (switched on after the deposition,
+  // which always ran without it) and the lander-soil pair's.
+  text += fmt::format("soil: {}\nrolling_friction: {:g}\ndeposition_rolling_friction: 0\npad_rolling_friction: {:g}\n",
+                      o.bonds ? "bonded" : "unbonded", o.rolling_friction, o.pad_rolling_friction);
   text += fmt::format("levelled: {}\n", o.level);
   text += fmt::format("particles: {}\nradius_mm: {:.1f}\nradius_spread: {:.2f}\nsphere_density: {:.0f}\n",
                       levelled_stats.particle_count, 1e3 * o.radius, o.radius_spread, o.sphere_density);
@@ -565,8 +636,11 @@ int run(const Options& o) {
                       le.structure_frame_work, peak_structure_strain, time_of_peak_structure_strain,
                       le.closure_error(), max_ledger_closure);
   text += fmt::format("final_closure: {:.3e}\nmax_closure: {:.3e}\nsteps: {}\nwall_s: {:.1f}\nbed_wall_s: {:.1f}\n",
-                      last.closure_error, sum.max_closure_error, steps, seconds, bed_seconds);
+                      last.closure_error, sum.max_closure_error, steps_done, seconds, bed_seconds);
+  text += fmt::format("stopped: {}\n", stop_code == 0 ? std::string("no (ran to the end)") : stop_reason);
   std::printf("%s", text.c_str());
+  std::printf("soil: %s, rolling friction %g (pads %g)\n", o.bonds ? "bonded" : "unbonded", o.rolling_friction,
+              o.pad_rolling_friction);
   std::printf("summary: %s lander (struts %s): peak single-leg soil force %.1f kN (experiment 80 kN), pad penetration %.1f mm "
               "(max of the mean %.1f mm; experiment 90 mm), COM descent %.1f mm; closure %.1e (ledger %.1e); "
               "%.1f s wall\n",
@@ -576,7 +650,7 @@ int run(const Options& o) {
     std::ofstream out(o.summary);
     out << text;
   }
-  return 0;
+  return stop_code;
 }
 
 }  // namespace
@@ -604,6 +678,11 @@ int main(int argc, char** argv) {
   app.add_option("--shear-strength", o.shear_strength, "bond shear strength, Pa");
   app.add_option("--gap-tolerance", o.gap_tolerance, "bond creation gap / mean radius");
   app.add_flag("!--no-bonds", o.bonds, "unbonded soil (needs --rigid-walls)");
+  app.add_option("--rolling-friction", o.rolling_friction,
+                 "soil rolling friction mu_r (constant torque; sphere-sphere and sphere-wall; switched on after the "
+                 "deposition; 0: off, the default)");
+  app.add_option("--pad-rolling-friction", o.pad_rolling_friction,
+                 "rolling friction of the lander-soil pair (default 0: the paper's Table 3 pair has none)");
   app.add_flag("!--rigid-walls", o.absorbing, "rigid box instead of absorbing floor and sides");
   app.add_option("--margin", o.margin, "bed beyond the footpad rims on each side, m");
   app.add_option("--depth", o.depth, "bed depth, m");
@@ -644,4 +723,6 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "error: %s\n", e.what());
     return 1;
   }
+  // Exit codes: 0 done; 2 bad input; 3 blow-up (also a non-finite sample); 4 punch-through (a pad
+  // reached the floor; summary written up to then); 5 backend unavailable; 1 other errors.
 }
