@@ -11,7 +11,8 @@ add_library(touchdown_regolith
   bed_generator.cpp
   bed_file.cpp
   confined_compression.cpp
-  angle_of_repose.cpp)
+  angle_of_repose.cpp
+  triaxial_test.cpp)
 target_include_directories(touchdown_regolith PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(touchdown_regolith
   PUBLIC touchdown_interface touchdown_backends
@@ -27,4 +28,8 @@ target_link_libraries(touchdown_repose PRIVATE touchdown_regolith CLI11::CLI11 f
 
 add_executable(touchdown_compression_sweep compression_sweep.cpp)
 target_link_libraries(touchdown_compression_sweep PRIVATE touchdown_regolith CLI11::CLI11 fmt::fmt
+                      touchdown_warnings)
+
+add_executable(touchdown_triaxial triaxial_calibration.cpp)
+target_link_libraries(touchdown_triaxial PRIVATE touchdown_regolith CLI11::CLI11 fmt::fmt
                       touchdown_warnings)

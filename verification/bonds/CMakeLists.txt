@@ -45,3 +45,8 @@ if(TARGET touchdown_regolith)
   touchdown_add_test(NAME bonds_regolith_repose_test SOURCES regolith_repose_test.cpp
                      LIBS touchdown_regolith fmt::fmt)
 endif()
+# The servo-controlled triaxial test and its stress measure (docs/verification/soil_calibration.md).
+if(TARGET touchdown_regolith)
+  touchdown_add_test(NAME bonds_regolith_triaxial_test SOURCES regolith_triaxial_test.cpp
+                     LIBS touchdown_regolith fmt::fmt)
+endif()

@@ -1,0 +1,137 @@
+#pragma once
+/// \file
+/// Calibration: the numerical triaxial test (cubical, servo-controlled walls) of a sphere sample
+/// in the state of a landing bed (docs/verification/soil_calibration.md gives the theory, the
+/// verification and the calibration of rolling resistance against TJ-1's friction angle).
+///
+/// Preparation: the bed generator deposits the spheres under gravity in a box with the sample's
+/// material on its walls (as a landing bed is made); the bed is struck off (spheres whose centre
+/// lies above the cut are removed), six frictionless planes close the faces (the four side walls
+/// of the deposition and the floor where they were, a lid on the highest sphere) and gravity is
+/// switched off. Consolidation: the six planes are servo-controlled to the isotropic confining
+/// stress sigma_3. Shearing: the lid moves down at a constant speed (constant engineering axial
+/// strain rate) while the four lateral planes keep sigma_3.
+///
+/// Stresses come from the plane forces (Backend::plane_forces) over the current face areas (the
+/// box between the planes), each averaged over the interval between two records. The servo moves
+/// plane k at v_k = alpha (sigma_target - sigma_k) A_k / (K_k dt) along its inward normal, with K_k
+/// the summed Hertz normal stiffness S_n = 2 E* sqrt(R delta) of its contacts: alpha is the
+/// fraction of the force error the plane's own contact springs would remove in one step, the
+/// classic wall servo (Itasca PFC; Cundall's servo for a wall of known stiffness); the speed is
+/// capped so that the wall never drives the sample faster than a quasi-static rate.
+
+#include <cstdint>
+#include <vector>
+
+#include "touchdown/backend.hpp"
+#include "touchdown/regolith/bed_generator.hpp"
+#include "touchdown/scene.hpp"
+
+namespace touchdown::regolith {
+
+struct TriaxialSpec {
+  Material soil;  ///< sphere material (friction, restitution, rolling friction)
+  SizeDistribution sizes;
+  /// Spheres wanted in the sample after the strike-off (the deposition holds more: the sample
+  /// side L follows from this count at a solid fraction of 0.58; the bed is deposited L + 3 d_max
+  /// deep and cut at L or two largest diameters below the surface, whichever is lower).
+  std::int64_t particle_count = 2000;
+  double confining_stress = 100e3;  ///< sigma_3, Pa
+  /// Axial strain rate, 1/s; 0: the rate that gives `inertial_number` at sigma_3.
+  double axial_strain_rate = 0.0;
+  /// Target inertial number I = rate d_mean sqrt(rho_s / sigma_3) when the rate is 0 (quasi-static
+  /// below 1e-3; GDR MiDi 2004, da Cruz et al. 2005).
+  double inertial_number = 1e-3;
+  double final_axial_strain = 0.25;  ///< engineering strain at which the test stops
+  /// Strain window whose mean stress ratio gives the critical-state (large-strain) angle.
+  double critical_state_from = 0.15;
+  double critical_state_to = 0.25;
+  double record_strain = 0.0025;  ///< axial strain between two records (stress averaged over it)
+  double servo_gain = 0.25;       ///< alpha above, in (0, 1]
+  /// Servo speed cap as a strain rate of the sample, times the axial rate (consolidation and the
+  /// lateral planes while shearing).
+  double servo_speed_factor = 2.0;
+  /// Consolidated when every plane's stress, averaged over a window (the time the axial stage
+  /// takes for one record, at least 100 steps), is within this fraction of sigma_3 for two
+  /// windows in a row.
+  double consolidation_tolerance = 0.01;
+  double max_consolidation_time = 20.0;  ///< s; not consolidated by then: an error
+  /// After consolidation the planes stand still for this long (s) and the stress drift is
+  /// recorded: whether the sample is at rest (rolling-resistance spheres may rock).
+  double hold_time = 0.1;
+  Vec3 deposition_gravity{0.0, 0.0, -1.63};  ///< m/s^2 (lunar, as the landing beds)
+  /// The bed generator's settlement test (BedSpec::kinetic_energy_tolerance, max_settling_time):
+  /// spheres with constant-torque rolling resistance may never come to rest (they rock), so a
+  /// looser tolerance can be needed for them.
+  double deposition_kinetic_tolerance = 1e-6;
+  double max_deposition_time = 20.0;  ///< s
+  std::uint64_t seed = 1;
+  double time_step_fraction = 0.2;  ///< of the Rayleigh step
+  BackendOptions options;
+};
+
+/// One record: means over the interval that ends at `axial_strain`.
+struct TriaxialRecord {
+  double axial_strain = 0.0;       ///< (H0 - H) / H0
+  double volumetric_strain = 0.0;  ///< (V0 - V) / V0, > 0 in compaction
+  double sigma_1 = 0.0;            ///< mean of the two axial planes, Pa
+  double sigma_3 = 0.0;            ///< mean of the four lateral planes, Pa
+  double porosity = 0.0;           ///< 1 - V_solid / V
+  double friction_angle_degrees = 0.0;  ///< asin((s1 - s3) / (s1 + s3))
+};
+
+struct TriaxialResult {
+  std::vector<TriaxialRecord> records;
+  double peak_friction_angle_degrees = 0.0;
+  double peak_axial_strain = 0.0;
+  /// asin of the mean stress ratio (s1 - s3)/(s1 + s3) over the critical-state window (NaN when
+  /// no record lies in it).
+  double critical_friction_angle_degrees = 0.0;
+  /// Standard deviation of the records' angles in that window (fluctuation, not error), deg.
+  double critical_friction_angle_spread_degrees = 0.0;
+  std::int64_t sample_particles = 0;
+  double sample_side = 0.0;           ///< L (deposition box side), m
+  double initial_height = 0.0;        ///< H0 after consolidation, m
+  double initial_porosity = 0.0;      ///< after consolidation
+  double initial_coordination = 0.0;  ///< 2 x sphere-sphere contacts / spheres, after consolidation
+  double deposited_porosity = 0.0;    ///< the bed's core porosity before the strike-off
+  /// Over the hold: mean stress at its start and end (Pa), and the kinetic energy at its end
+  /// relative to sigma_3 V (a measure of rocking).
+  double hold_stress_start = 0.0;
+  double hold_stress_end = 0.0;
+  double hold_kinetic_ratio = 0.0;
+  /// At the end of the hold: root mean square of the spheres' speeds |v| and of their surface
+  /// speeds |w| r (m/s). Spheres at rest in a static packing have both ~0; a constant-torque
+  /// rolling law that flips sign every step keeps |w| r far above |v| (rocking).
+  double hold_rms_speed = 0.0;
+  double hold_rms_surface_speed = 0.0;
+  /// Work dissipated over the whole test (after the deposition) by Coulomb sliding and by the
+  /// rolling torques, J: whether the rolling resistance takes part.
+  double friction_work = 0.0;
+  double rolling_work = 0.0;
+  /// The energy ledger over the test: (E + D - W - E0) / D at the end (E mechanical, D dissipated,
+  /// W the planes' work); ~0 when the books close.
+  double ledger_closure = 0.0;
+  double axial_strain_rate = 0.0;     ///< 1/s
+  double inertial_number = 0.0;       ///< at sigma_3 with that rate
+  double servo_speed_cap = 0.0;       ///< m/s
+  double consolidation_time = 0.0;    ///< s
+  double time_step = 0.0;             ///< s
+  std::int64_t steps = 0;             ///< all stages (not the deposition)
+  double wall_seconds = 0.0;          ///< all stages including the deposition
+  /// The sample at the end, the six plane stresses of the last step (x-, x+, y-, y+, z-, z+;
+  /// Pa, compression > 0) and speeds, the box [lower, upper] between the planes, and the scene it ran
+  /// (for the Love-Weber cross-check of the stress measure).
+  ParticleSnapshot final_state;
+  std::vector<double> final_plane_stress;
+  std::vector<double> final_plane_speed;  ///< along each plane's axis at the last step, m/s
+  Vec3 final_lower, final_upper;
+  Scene scene;
+};
+
+/// Runs the test on the CPU reference. Throws InvalidSceneError for a bad spec (naming the key),
+/// touchdown::Error when consolidation does not converge within max_consolidation_time, and
+/// SimulationBlowUpError if a step becomes unstable.
+TriaxialResult triaxial_test(const TriaxialSpec& spec);
+
+}  // namespace touchdown::regolith

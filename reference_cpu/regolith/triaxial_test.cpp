@@ -1,0 +1,402 @@
+// The servo-controlled cubical triaxial test of a deposited sphere sample (triaxial_test.hpp).
+#include "touchdown/regolith/triaxial_test.hpp"
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "touchdown/contact/pair_properties.hpp"
+#include "touchdown/errors.hpp"
+
+namespace touchdown::regolith {
+namespace {
+
+constexpr double kDegrees = 180.0 / M_PI;
+constexpr int kPlanes = 6;  // x-, x+, y-, y+, z-, z+
+constexpr std::int64_t kStiffnessInterval = 20;  // steps between updates of the planes' stiffness
+
+[[noreturn]] void reject(const std::string& message) {
+  throw InvalidSceneError("triaxial spec: " + message);
+}
+
+void require_in(const char* key, double value, double low, double high, bool low_open = true) {
+  const bool above = low_open ? value > low : value >= low;
+  if (!(above && value <= high) || !std::isfinite(value)) {
+    reject(fmt::format("{} = {} must be in {}{}, {}]", key, value, low_open ? "(" : "[", low, high));
+  }
+}
+
+void validate(const TriaxialSpec& s) {
+  require_in("sizes.min_radius", s.sizes.min_radius, 0.0, 1e3);
+  require_in("sizes.max_radius", s.sizes.max_radius, 0.0, 1e3);
+  if (s.sizes.max_radius < s.sizes.min_radius) {
+    reject(fmt::format("sizes.max_radius = {} must be >= sizes.min_radius = {}", s.sizes.max_radius,
+                       s.sizes.min_radius));
+  }
+  if (s.particle_count < 100) {
+    reject(fmt::format("particle_count = {} must be >= 100 (a sample at least ~5 diameters wide)",
+                       s.particle_count));
+  }
+  require_in("confining_stress", s.confining_stress, 0.0, 1e9);
+  if (s.axial_strain_rate == 0.0) {
+    require_in("inertial_number", s.inertial_number, 0.0, 0.1);
+  } else {
+    require_in("axial_strain_rate", s.axial_strain_rate, 0.0, 1e3);
+  }
+  require_in("final_axial_strain", s.final_axial_strain, 0.0, 0.5);
+  require_in("record_strain", s.record_strain, 0.0, s.final_axial_strain);
+  require_in("critical_state_from", s.critical_state_from, 0.0, 0.5, false);
+  if (!(s.critical_state_to > s.critical_state_from) || !std::isfinite(s.critical_state_to)) {
+    reject(fmt::format("critical_state_to = {} must be > critical_state_from = {}",
+                       s.critical_state_to, s.critical_state_from));
+  }
+  require_in("servo_gain", s.servo_gain, 0.0, 1.0);
+  require_in("servo_speed_factor", s.servo_speed_factor, 0.0, 100.0);
+  require_in("consolidation_tolerance", s.consolidation_tolerance, 0.0, 0.5);
+  require_in("max_consolidation_time", s.max_consolidation_time, 0.0, 1e6);
+  require_in("hold_time", s.hold_time, 0.0, 1e6, false);
+  require_in("time_step_fraction", s.time_step_fraction, 0.0, 0.5);
+  require_in("soil.density", s.soil.density, 0.0, 1e6);
+  require_in("soil.friction", s.soil.friction, 0.0, 1e3, false);
+  require_in("soil.rolling_friction", s.soil.rolling_friction, 0.0, 1e3, false);
+}
+
+Plane make_plane(const char* name, Vec3 point, Vec3 normal) {
+  Plane p;
+  p.name = name;
+  p.point = point;
+  p.normal = normal;
+  p.material = 1;
+  return p;
+}
+
+/// The six planes as coordinates along their axes (x-, x+, y-, y+, z-, z+), moved by the
+/// velocities given to the backend exactly as it moves them.
+struct Box {
+  std::array<double, kPlanes> coordinate{};
+  std::array<double, kPlanes> speed{};  ///< along the axis, m/s
+
+  static int axis(int k) { return k / 2; }
+  /// Inward normal along the axis: +1 for the lower plane of an axis, -1 for the upper.
+  static double inward(int k) { return k % 2 == 0 ? 1.0 : -1.0; }
+  double length(int a) const { return coordinate[2 * a + 1] - coordinate[2 * a]; }
+  double area(int k) const {
+    const int a = axis(k);
+    return length((a + 1) % 3) * length((a + 2) % 3);
+  }
+  double volume() const { return length(0) * length(1) * length(2); }
+  Vec3 lower() const { return {coordinate[0], coordinate[2], coordinate[4]}; }
+  Vec3 upper() const { return {coordinate[1], coordinate[3], coordinate[5]}; }
+};
+
+Vec3 axis_vector(int a, double value) {
+  return {a == 0 ? value : 0.0, a == 1 ? value : 0.0, a == 2 ? value : 0.0};
+}
+
+double component(const Vec3& v, int a) { return a == 0 ? v.x : (a == 1 ? v.y : v.z); }
+
+/// The servo-controlled sample on a backend: one step at a time, with the planes' speeds set
+/// before each step from the stresses of the last.
+class Sample {
+ public:
+  Sample(const Scene& scene, const Box& box, const TriaxialSpec& spec, double wall_modulus)
+      : backend_(make_backend(BackendKind::cpu, scene, spec.options)),
+        box_(box),
+        dt_(scene.time.step),
+        wall_modulus_(wall_modulus) {
+    update_stiffness();
+    read_stresses();
+  }
+
+  /// One step. `servoed[k]`: plane k is servo-controlled to `target`; otherwise it moves at
+  /// `fixed_speed[k]` (along its axis).
+  void step(const std::array<bool, kPlanes>& servoed, const std::array<double, kPlanes>& fixed_speed,
+            double target, double gain, double speed_cap) {
+    if (backend_->step_count() % kStiffnessInterval == 0) update_stiffness();
+    for (int k = 0; k < kPlanes; ++k) {
+      double speed = fixed_speed[static_cast<std::size_t>(k)];
+      if (servoed[static_cast<std::size_t>(k)]) {
+        const double error_force = (target - stress_[static_cast<std::size_t>(k)]) * box_.area(k);
+        const double stiffness = stiffness_[static_cast<std::size_t>(k)];
+        // Inward speed that removes the fraction `gain` of the force error in one step through
+        // the plane's own contact springs; capped (and the cap when nothing touches it yet).
+        double inward = stiffness > 0.0 ? gain * error_force / (stiffness * dt_)
+                                        : (error_force > 0.0 ? speed_cap : -speed_cap);
+        inward = std::clamp(inward, -speed_cap, speed_cap);
+        speed = Box::inward(k) * inward;
+      }
+      if (speed != box_.speed[static_cast<std::size_t>(k)]) {
+        backend_->set_plane_velocity(static_cast<std::size_t>(k), axis_vector(Box::axis(k), speed));
+        box_.speed[static_cast<std::size_t>(k)] = speed;
+      }
+    }
+    backend_->advance(1);
+    for (int k = 0; k < kPlanes; ++k) {
+      box_.coordinate[static_cast<std::size_t>(k)] += dt_ * box_.speed[static_cast<std::size_t>(k)];
+    }
+    read_stresses();
+  }
+
+  const std::array<double, kPlanes>& stress() const { return stress_; }
+  const Box& box() const { return box_; }
+  Backend& backend() { return *backend_; }
+
+ private:
+  /// Compressive stress on each plane: the particles push it along -n.
+  void read_stresses() {
+    const std::vector<Vec3> force = backend_->plane_forces();
+    for (int k = 0; k < kPlanes; ++k) {
+      stress_[static_cast<std::size_t>(k)] =
+          Box::inward(k) * -component(force[static_cast<std::size_t>(k)], Box::axis(k)) /
+          box_.area(k);
+    }
+  }
+  /// Summed Hertz normal stiffness S_n = 2 E* sqrt(r delta) of each plane's contacts.
+  void update_stiffness() {
+    const ParticleSnapshot s = backend_->read_particles();
+    stiffness_.fill(0.0);
+    for (std::size_t i = 0; i < s.particles.size(); ++i) {
+      const double r = s.particles.radius[i];
+      for (int k = 0; k < kPlanes; ++k) {
+        const double gap = Box::inward(k) * (component(s.particles.position[i], Box::axis(k)) -
+                                             box_.coordinate[static_cast<std::size_t>(k)]) -
+                           r;
+        if (gap < 0.0) stiffness_[static_cast<std::size_t>(k)] += 2.0 * wall_modulus_ * std::sqrt(-r * gap);
+      }
+    }
+  }
+
+  std::unique_ptr<Backend> backend_;
+  Box box_;
+  double dt_;
+  double wall_modulus_;
+  std::array<double, kPlanes> stress_{};
+  std::array<double, kPlanes> stiffness_{};
+};
+
+double mean(const std::array<double, kPlanes>& v, int first, int count) {
+  double sum = 0.0;
+  for (int k = first; k < first + count; ++k) sum += v[static_cast<std::size_t>(k)];
+  return sum / count;
+}
+
+}  // namespace
+
+TriaxialResult triaxial_test(const TriaxialSpec& spec) {
+  validate(spec);
+  const auto wall_start = std::chrono::steady_clock::now();
+  TriaxialResult out;
+  const double d_max = 2.0 * spec.sizes.max_radius;
+  const double d_mean = spec.sizes.min_radius + spec.sizes.max_radius;
+  const double side =
+      std::cbrt(static_cast<double>(spec.particle_count) * spec.sizes.mean_volume() / 0.58);
+  out.sample_side = side;
+
+  // Deposition: the bed generator, the sample's material on the walls (as a landing bed).
+  BedSpec bed_spec;
+  bed_spec.particle_material = spec.soil;
+  bed_spec.particle_material.name = "soil";
+  bed_spec.wall_material = bed_spec.particle_material;
+  bed_spec.wall_material.name = "wall";
+  bed_spec.sizes = spec.sizes;
+  bed_spec.region = {{0.0, 0.0, 0.0}, {side, side, side + 3.0 * d_max}};
+  bed_spec.gravity = spec.deposition_gravity;
+  bed_spec.seed = spec.seed;
+  bed_spec.time_step_fraction = spec.time_step_fraction;
+  bed_spec.options = spec.options;
+  bed_spec.kinetic_energy_tolerance = spec.deposition_kinetic_tolerance;
+  bed_spec.max_settling_time = spec.max_deposition_time;
+  const GeneratedBed bed = generate_bed(bed_spec);
+  out.deposited_porosity = bed.statistics.porosity;
+
+  // Strike-off and the closed box: frictionless planes (no wall friction carries load).
+  const double cut = std::min(side, bed.statistics.core_upper);
+  Scene scene;
+  Material wall = spec.soil;
+  wall.name = "wall";
+  wall.friction = 0.0;
+  wall.rolling_friction = 0.0;
+  scene.materials = {bed_spec.particle_material, wall};
+  MaterialPairOverride smooth;
+  smooth.material_a = 0;
+  smooth.material_b = 1;
+  smooth.friction = 0.0;
+  smooth.rolling_friction = 0.0;
+  scene.pair_overrides.push_back(smooth);
+  double top = 0.0, solid_volume = 0.0;
+  const ParticleArrays& p = bed.scene.particles;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!(p.position[i].z < cut)) continue;
+    scene.particles.add(p.position[i], p.radius[i], 0);
+    top = std::max(top, p.position[i].z + p.radius[i]);
+    solid_volume += (4.0 / 3.0) * M_PI * p.radius[i] * p.radius[i] * p.radius[i];
+  }
+  out.sample_particles = static_cast<std::int64_t>(scene.particles.size());
+  Box box;
+  box.coordinate = {0.0, side, 0.0, side, 0.0, top};
+  scene.planes = {make_plane("x-", {0.0, 0.0, 0.0}, {1.0, 0.0, 0.0}),
+                  make_plane("x+", {side, 0.0, 0.0}, {-1.0, 0.0, 0.0}),
+                  make_plane("y-", {0.0, 0.0, 0.0}, {0.0, 1.0, 0.0}),
+                  make_plane("y+", {0.0, side, 0.0}, {0.0, -1.0, 0.0}),
+                  make_plane("z-", {0.0, 0.0, 0.0}, {0.0, 0.0, 1.0}),
+                  make_plane("z+", {0.0, 0.0, top}, {0.0, 0.0, -1.0})};
+  scene.gravity = {0.0, 0.0, 0.0};
+  scene.time.step = bed.scene.time.step;
+  out.time_step = scene.time.step;
+  const double wall_modulus =
+      make_pair_properties(scene.materials[0], scene.materials[1], nullptr).effective_youngs_modulus;
+
+  // Rates: the quasi-static axial rate, the servo's cap, the consolidation window.
+  const double sigma_3 = spec.confining_stress;
+  const double rate = spec.axial_strain_rate > 0.0
+                          ? spec.axial_strain_rate
+                          : spec.inertial_number / (d_mean * std::sqrt(spec.soil.density / sigma_3));
+  out.axial_strain_rate = rate;
+  out.inertial_number = rate * d_mean * std::sqrt(spec.soil.density / sigma_3);
+  const double speed_cap = spec.servo_speed_factor * rate * side;
+  out.servo_speed_cap = speed_cap;
+  const double dt = scene.time.step;
+  const auto record_steps =
+      std::max<std::int64_t>(100, std::llround(spec.record_strain / rate / dt));
+  out.scene = scene;
+
+  Sample sample(scene, box, spec, wall_modulus);
+  const EnergyReport ledger_0 = sample.backend().energies();
+  const std::array<bool, kPlanes> all_servoed{true, true, true, true, true, true};
+  const std::array<bool, kPlanes> lateral_servoed{true, true, true, true, false, false};
+  const std::array<double, kPlanes> at_rest{};
+
+  // Consolidation to sigma_3 on all six planes.
+  int converged_windows = 0;
+  while (converged_windows < 2) {
+    if (sample.backend().time() > spec.max_consolidation_time) {
+      const auto& s = sample.stress();
+      throw Error(fmt::format("triaxial_test: not consolidated to {:.4g} Pa within {:.4g} s "
+                              "(max_consolidation_time); plane stresses {:.4g} {:.4g} {:.4g} "
+                              "{:.4g} {:.4g} {:.4g} Pa",
+                              sigma_3, spec.max_consolidation_time, s[0], s[1], s[2], s[3], s[4],
+                              s[5]));
+    }
+    std::array<double, kPlanes> sum{};
+    for (std::int64_t n = 0; n < record_steps; ++n) {
+      sample.step(all_servoed, at_rest, sigma_3, spec.servo_gain, speed_cap);
+      for (int k = 0; k < kPlanes; ++k) sum[static_cast<std::size_t>(k)] += sample.stress()[static_cast<std::size_t>(k)];
+    }
+    bool within = true;
+    for (int k = 0; k < kPlanes; ++k) {
+      const double m = sum[static_cast<std::size_t>(k)] / static_cast<double>(record_steps);
+      within = within && std::fabs(m - sigma_3) <= spec.consolidation_tolerance * sigma_3;
+    }
+    converged_windows = within ? converged_windows + 1 : 0;
+  }
+  out.consolidation_time = sample.backend().time();
+
+  // Hold: the planes stand still; does the sample stay at rest?
+  const auto hold_steps = static_cast<std::int64_t>(std::llround(spec.hold_time / dt));
+  const std::int64_t hold_window = std::max<std::int64_t>(1, std::min(record_steps, hold_steps / 5));
+  double hold_start = 0.0, hold_end = 0.0;
+  for (std::int64_t n = 0; n < hold_steps; ++n) {
+    sample.step({}, at_rest, sigma_3, spec.servo_gain, speed_cap);
+    const double m = mean(sample.stress(), 0, kPlanes);
+    if (n < hold_window) hold_start += m / static_cast<double>(hold_window);
+    if (n >= hold_steps - hold_window) hold_end += m / static_cast<double>(hold_window);
+  }
+  const EnergyReport held = sample.backend().energies();
+  out.hold_stress_start = hold_start;
+  out.hold_stress_end = hold_end;
+  out.hold_kinetic_ratio = (held.translational_kinetic + held.rotational_kinetic) /
+                           (sigma_3 * sample.box().volume());
+
+  {
+    const ParticleSnapshot held_state = sample.backend().read_particles();
+    double v2 = 0.0, w2 = 0.0;
+    const std::size_t n = held_state.particles.size();
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = held_state.particles.radius[i];
+      v2 += squared_norm(held_state.particles.velocity[i]);
+      w2 += squared_norm(held_state.particles.angular_velocity[i]) * r * r;
+    }
+    out.hold_rms_speed = std::sqrt(v2 / static_cast<double>(n));
+    out.hold_rms_surface_speed = std::sqrt(w2 / static_cast<double>(n));
+  }
+
+  // The initial state of the shear stage.
+  const double height_0 = sample.box().length(2);
+  const double volume_0 = sample.box().volume();
+  out.initial_height = height_0;
+  out.initial_porosity = 1.0 - solid_volume / volume_0;
+  out.initial_coordination = 2.0 *
+                             static_cast<double>(sample.backend().contact_statistics().particle_contacts) /
+                             static_cast<double>(out.sample_particles);
+
+  // Shearing: the lid at constant speed, the lateral planes servo-held at sigma_3.
+  std::array<double, kPlanes> axial_speed{};
+  axial_speed[5] = -rate * height_0;
+  double axial_strain = 0.0;
+  while (axial_strain < spec.final_axial_strain) {
+    double sum_1 = 0.0, sum_3 = 0.0;
+    for (std::int64_t n = 0; n < record_steps; ++n) {
+      sample.step(lateral_servoed, axial_speed, sigma_3, spec.servo_gain, speed_cap);
+      sum_1 += mean(sample.stress(), 4, 2);
+      sum_3 += mean(sample.stress(), 0, 4);
+    }
+    TriaxialRecord r;
+    const Box& b = sample.box();
+    axial_strain = (height_0 - b.length(2)) / height_0;
+    r.axial_strain = axial_strain;
+    r.volumetric_strain = (volume_0 - b.volume()) / volume_0;
+    r.sigma_1 = sum_1 / static_cast<double>(record_steps);
+    r.sigma_3 = sum_3 / static_cast<double>(record_steps);
+    r.porosity = 1.0 - solid_volume / b.volume();
+    r.friction_angle_degrees = std::asin((r.sigma_1 - r.sigma_3) / (r.sigma_1 + r.sigma_3)) * kDegrees;
+    out.records.push_back(r);
+  }
+
+  // Peak and critical state.
+  double ratio_sum = 0.0, angle_sum = 0.0, angle_sq = 0.0, count = 0.0;
+  out.peak_friction_angle_degrees = -std::numeric_limits<double>::infinity();
+  for (const TriaxialRecord& r : out.records) {
+    if (r.friction_angle_degrees > out.peak_friction_angle_degrees) {
+      out.peak_friction_angle_degrees = r.friction_angle_degrees;
+      out.peak_axial_strain = r.axial_strain;
+    }
+    if (r.axial_strain >= spec.critical_state_from && r.axial_strain <= spec.critical_state_to) {
+      ratio_sum += (r.sigma_1 - r.sigma_3) / (r.sigma_1 + r.sigma_3);
+      angle_sum += r.friction_angle_degrees;
+      angle_sq += r.friction_angle_degrees * r.friction_angle_degrees;
+      count += 1.0;
+    }
+  }
+  if (count > 0.0) {
+    out.critical_friction_angle_degrees = std::asin(ratio_sum / count) * kDegrees;
+    const double m = angle_sum / count;
+    out.critical_friction_angle_spread_degrees = std::sqrt(std::max(0.0, angle_sq / count - m * m));
+  } else {
+    out.critical_friction_angle_degrees = std::numeric_limits<double>::quiet_NaN();
+    out.critical_friction_angle_spread_degrees = std::numeric_limits<double>::quiet_NaN();
+  }
+
+  out.final_state = sample.backend().read_particles();
+  out.final_plane_stress.assign(sample.stress().begin(), sample.stress().end());
+  out.final_plane_speed.assign(sample.box().speed.begin(), sample.box().speed.end());
+  out.final_lower = sample.box().lower();
+  out.final_upper = sample.box().upper();
+  out.steps = sample.backend().step_count();
+  const EnergyReport ledger = sample.backend().energies();
+  out.friction_work = ledger.friction_work;
+  out.rolling_work = ledger.rolling_friction_work;
+  out.ledger_closure = (ledger.mechanical() + ledger.dissipated() - ledger.work_by_moving_walls -
+                        (ledger_0.mechanical() + ledger_0.dissipated() - ledger_0.work_by_moving_walls)) /
+                       ledger.dissipated();
+  out.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  return out;
+}
+
+}  // namespace touchdown::regolith
