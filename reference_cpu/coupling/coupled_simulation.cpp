@@ -153,8 +153,15 @@ CoupledSimulation::CoupledSimulation(Scene soil_scene, const mbd::MultibodyDescr
       structure_of_mesh_[m] = static_cast<int>(s);
     }
     const int body = d.body;
-    structures_.emplace_back(std::move(d), pose(body), soil_scene.gravity, long_step);
+    // Multi-rate: a structure that meets the soil through its mesh steps at the DEM step (unless
+    // a capsule chain follows its beams: the chains' paths are made for the long step).
+    bool soil_step = coupling.mesh_structures_at_soil_step && multi_rate_ > 1 && d.mesh >= 0;
+    for (const BodyCapsuleChain& c : capsules_) soil_step = soil_step && c.structure != static_cast<int>(s);
+    at_soil_step_.push_back(soil_step);
+    structures_.emplace_back(std::move(d), pose(body), soil_scene.gravity,
+                             soil_step ? soil_scene.time.step : long_step);
   }
+  soil_step_vertices_.resize(meshes_.size());
   structure_loads_.assign(structures_.size(), BodyLoad{});
   predicted_nodes_.resize(structures_.size());
   predicted_node_velocities_.resize(structures_.size());
@@ -432,6 +439,7 @@ void CoupledSimulation::end_vertex_states() {
     x.resize(m.body_vertices.size());
     v.resize(m.body_vertices.size());
     const int s = structure_of_mesh_[k];
+    if (s >= 0 && at_soil_step_[static_cast<std::size_t>(s)]) continue;  // placed per DEM step
     if (s >= 0) {
       const FlexibleStructure& st = structures_[static_cast<std::size_t>(s)];
       const std::vector<fem::Index>& nodes = st.description().vertex_nodes;
@@ -460,7 +468,9 @@ void CoupledSimulation::end_vertex_states() {
 
 void CoupledSimulation::place_meshes_at(int substep) {
   for (std::size_t k = 0; k < meshes_.size(); ++k) {
-    if (multi_rate_ > 1 && structure_of_mesh_[k] >= 0) {
+    const int structure = structure_of_mesh_[k];
+    if (structure >= 0 && at_soil_step_[static_cast<std::size_t>(structure)]) continue;  // long_step()
+    if (multi_rate_ > 1 && structure >= 0) {
       // A structure's mesh (docs/theory/coupling.md, section 7): the rigid part along the
       // Hermite path of the vertices' rigid points, the elastic part linear between the start
       // and the trial end (the elastic velocity the chord's, (e_1 - e_0)/h, for which the soil's
@@ -569,9 +579,10 @@ void CoupledSimulation::linearise_structure_contacts(std::size_t s) {
   if (mesh >= 0) {
     const auto m = static_cast<std::size_t>(mesh);
     const auto scene_mesh = static_cast<std::int32_t>(first_mesh_ + m);
-    const std::vector<Vec3>& x = end_positions_[m];
+    // The vertices where the soil met them and the structure's own step.
+    const std::vector<Vec3>& x = at_soil_step_[s] ? soil_step_vertices_[m] : end_positions_[m];
     const std::size_t mesh_material = static_cast<std::size_t>(meshes_[m].material);
-    const double h = dt_ * multi_rate_;
+    const double h = at_soil_step_[s] ? dt_ : dt_ * multi_rate_;
     for (const MeshContactForce& c : contacts_) {
       if (c.mesh != scene_mesh || !(c.overlap > 0.0)) continue;
       if (c.force.x == 0.0 && c.force.y == 0.0 && c.force.z == 0.0) continue;  // clipped: no slope
@@ -595,6 +606,27 @@ void CoupledSimulation::linearise_structure_contacts(std::size_t s) {
     }
   }
   st.set_contact_linearisation(pose(st.description().body), linearisation);
+}
+
+BodyPose CoupledSimulation::substep_pose(const mbd::BodyState& start, int body, int substep) const {
+  if (substep == multi_rate_) return pose(body);
+  const mbd::BodyState end = bodies_.body_state(body);
+  const double s = static_cast<double>(substep) / multi_rate_;
+  const double h = dt_ * multi_rate_;
+  const double h00 = (2.0 * s - 3.0) * s * s + 1.0, h10 = ((s - 2.0) * s + 1.0) * s;
+  const double h01 = (3.0 - 2.0 * s) * s * s, h11 = (s - 1.0) * s * s;
+  const double d00 = 6.0 * s * (s - 1.0), d10 = (3.0 * s - 4.0) * s + 1.0;
+  const double d01 = -d00, d11 = (3.0 * s - 2.0) * s;
+  BodyPose p;
+  p.position = h00 * start.position + (h10 * h) * start.velocity + h01 * end.position + (h11 * h) * end.velocity;
+  p.velocity = (d00 / h) * start.position + d10 * start.velocity + (d01 / h) * end.position + d11 * end.velocity;
+  const Eigen::Quaterniond q0 =
+      Eigen::Quaterniond(start.orientation.w, start.orientation.x, start.orientation.y, start.orientation.z).normalized();
+  const Eigen::Quaterniond q1 =
+      Eigen::Quaterniond(end.orientation.w, end.orientation.x, end.orientation.y, end.orientation.z).normalized();
+  p.rotation = q0.slerp(s, q1).toRotationMatrix();
+  p.angular_velocity = (1.0 - s) * start.angular_velocity + s * end.angular_velocity;
+  return p;
 }
 
 void CoupledSimulation::long_step() {
@@ -683,6 +715,7 @@ void CoupledSimulation::long_step() {
   }
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (std::size_t s = 0; s < ns; ++s) {
+    if (at_soil_step_[s]) continue;  // steps inside the DEM loop below
     const auto body = static_cast<std::size_t>(structures_[s].description().body);
     structures_[s].predict(pose(static_cast<int>(body)), end_acceleration[body],
                            end_angular_acceleration[body], start_forces[s], predicted_nodes_[s],
@@ -690,13 +723,31 @@ void CoupledSimulation::long_step() {
   }
   lap(mark, phase_times_.structure_seconds);
   end_vertex_states();
+  std::vector<BodyPose> substep_poses(nb), last_poses(nb);
   for (int j = 1; j <= k; ++j) {
+    if (k > 1) step_structures_at_soil_step_begin(j, start_states, end_acceleration,
+                                                  end_angular_acceleration, start_forces,
+                                                  substep_poses, last_poses);
     place_meshes_at(j);
     lap(mark, phase_times_.exchange_seconds);
     soil_->advance(1);
     lap(mark, phase_times_.soil_seconds);
     contacts_ = soil_->mesh_contacts();
     read_capsule_contacts();
+    if (k > 1) {
+      // The structures at the soil's step finish their DEM step with the soil's forces now
+      // (the k = 1 exchange: implicit in the contacts linearised at this DEM step, h = dt).
+      for (std::size_t s = 0; s < ns; ++s) {
+        if (!at_soil_step_[s]) continue;
+        const auto body = static_cast<std::size_t>(structures_[s].description().body);
+        std::vector<Vec3> f;
+        structure_node_forces(s, f);
+        if (implicit_exchange_) linearise_structure_contacts(s);
+        structure_loads_[s] = structures_[s].step(substep_poses[body], end_acceleration[body],
+                                                  end_angular_acceleration[body], f);
+      }
+      last_poses = substep_poses;
+    }
     const Vec3 wall_force = other_wall_force();
     external_impulse_ += (0.5 * dt_) * (wall_force_ + wall_force) + (dt_ * total_mass_) * gravity_;
     wall_force_ = wall_force;
@@ -743,6 +794,7 @@ void CoupledSimulation::long_step() {
   lap(mark, phase_times_.exchange_seconds);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (std::size_t s = 0; s < ns; ++s) {
+    if (at_soil_step_[s]) continue;  // stepped at every DEM step above
     if (implicit_exchange_) linearise_structure_contacts(s);
     const auto body = static_cast<std::size_t>(structures_[s].description().body);
     structure_loads_[s] = structures_[s].step(pose(static_cast<int>(body)), end_acceleration[body],
@@ -759,6 +811,45 @@ void CoupledSimulation::long_step() {
     const mbd::BodyState now = bodies_.body_state(static_cast<int>(b));
     body_acceleration_[b] = (now.velocity - start_states[b].velocity) / h;
     body_angular_acceleration_[b] = (now.angular_velocity - start_states[b].angular_velocity) / h;
+  }
+}
+
+void CoupledSimulation::step_structures_at_soil_step_begin(
+    int substep, const std::vector<mbd::BodyState>& start_states,
+    const std::vector<Vec3>& acceleration, const std::vector<Vec3>& angular_acceleration,
+    const std::vector<std::vector<Vec3>>& start_forces, std::vector<BodyPose>& poses,
+    const std::vector<BodyPose>& last_poses) {
+  // The first half of a DEM step of the structures at the soil's step (as k = 1's long_step):
+  // restart with the soil's forces of the last DEM step (at the first DEM step the long step's
+  // restart has done it), the trial step to the body's pose at this DEM step, and their meshes
+  // there with the trial's velocities. The body's acceleration is the long step's first kick's.
+  for (std::size_t b = 0; b < bodies_.body_count(); ++b) {
+    poses[b] = substep_pose(start_states[b], static_cast<int>(b), substep);
+  }
+  for (std::size_t s = 0; s < structures_.size(); ++s) {
+    if (!at_soil_step_[s]) continue;
+    FlexibleStructure& st = structures_[s];
+    const auto body = static_cast<std::size_t>(st.description().body);
+    std::vector<Vec3> f;
+    if (substep > 1) {
+      structure_node_forces(s, f);
+      st.restart(last_poses[body], acceleration[body], angular_acceleration[body], f);
+    } else {
+      f = start_forces[s];
+    }
+    st.predict(poses[body], acceleration[body], angular_acceleration[body], f, predicted_nodes_[s],
+               predicted_node_velocities_[s]);
+    const auto m = static_cast<std::size_t>(st.description().mesh);
+    const std::vector<fem::Index>& nodes = st.description().vertex_nodes;
+    std::vector<Vec3>& x = soil_step_vertices_[m];
+    std::vector<Vec3>& v = given_velocities_[m];
+    x.resize(nodes.size());
+    v.resize(nodes.size());
+    for (std::size_t i = 0; i < nodes.size(); ++i) {
+      x[i] = predicted_nodes_[s][static_cast<std::size_t>(nodes[i])];
+      v[i] = predicted_node_velocities_[s][static_cast<std::size_t>(nodes[i])];
+    }
+    soil_->set_mesh_motion(first_mesh_ + m, x, v);
   }
 }
 

@@ -312,7 +312,9 @@ TEST(LanderMultiRateLanding, FlexibleLandingLedgerClosesAtFourAndEightDemStepsPe
   // (8.5e-4 s). The ledger bound is the single-rate test's 1e-3 (the coupling's interaction
   // mismatch; measured here at 0.0599 s: -4.6e-4 at k = 4, -5.5e-4 at k = 8, the coupled
   // closure up to 1.0e-4; k = 1 at this step -2.2e-4, docs/verification/coupling.md "Multi-rate
-  // at the flexible level"). These light spheres
+  // at the flexible level"; since the dishes step at the DEM step inside the long step,
+  // CouplingOptions::mesh_structures_at_soil_step: -2.7e-4 and -3.7e-4, the coupled closure up
+  // to 4.7e-5 and 6.6e-5). These light spheres
   // (R = 20-24 mm) hardly damp the dishes, so this case does not separate the fixed path of the
   // dishes' meshes from the old one; coupling_multi_rate_test's footpad on the paper bed's heavy
   // spheres does.

@@ -326,3 +326,81 @@ TEST(MultiRate, LongStepLoadsCarryTheSoilsImpulseWhateverTheCarriedContactCorrec
 
 }  // namespace
 }  // namespace touchdown::verification
+
+namespace touchdown::verification {
+namespace {
+
+struct HeldDishRun {
+  std::vector<double> force;  ///< |soil force on the dish| every 4 DEM steps, N
+  Eigen::VectorXd displacement;
+  std::vector<double> particle_z;
+};
+
+/// The dish on a footpad body of 1e9 kg driven at 1 m/s into 200 of the paper bed's spheres
+/// (0.5 kg on the dish's gram nodes), 408 DEM steps of 5.87e-5 s: the
+/// body's path is a parabola (lunar gravity; the soil's 1e4 N move it by 1e-5 m/s^2), which the
+/// long step's Hermite path reproduces exactly, so a dish stepped at the DEM step inside the long
+/// step meets the soil as at k = 1.
+HeldDishRun held_dish(int k, bool at_soil_step) {
+  FootpadDrop drop = footpad_drop(200, 0.0405, 0.0495, 1e9, 1.0, 5.87e-5);
+  // Lowered by 58 mm (the bed's top sphere stands that far above the spheres under the dish's
+  // centre): the dish meets the soil after about 60 DEM steps.
+  drop.bodies.bodies[0].position.z -= 0.058;
+  for (auto& x : drop.dish.model.nodes) x(2) -= 0.058;
+  coupling::CouplingOptions o;
+  o.multi_rate_steps = k;
+  o.mesh_structures_at_soil_step = at_soil_step;
+  coupling::CoupledSimulation sim(drop.soil, drop.bodies, {drop.mesh}, {drop.dish}, o,
+                                  BackendKind::cpu, serial());
+  HeldDishRun r;
+  for (int n = 0; n < 408; n += 4) {
+    sim.advance(4);
+    r.force.push_back(norm(sim.mesh_load(0).force));
+  }
+  r.displacement = sim.structure(0).elastic_displacement();
+  for (const Vec3& x : sim.soil().read_particles().particles.position) r.particle_z.push_back(x.z);
+  return r;
+}
+
+double largest_force_difference(const HeldDishRun& a, const HeldDishRun& b) {
+  double d = 0.0, peak = 0.0;
+  for (std::size_t i = 0; i < a.force.size(); ++i) {
+    d = std::max(d, std::fabs(a.force[i] - b.force[i]));
+    peak = std::max(peak, a.force[i]);
+  }
+  return d / peak;
+}
+
+TEST(MultiRate, DishesAtTheSoilStepMeetTheSoilAsAtSingleRate) {
+  // The loop that rang up the flexible lander's dish at k = 4 on the quick bed (docs/theory/
+  // coupling.md section 7, "the second loop") is the dish's exchange with the heavy spheres at
+  // the long step: the soil's mean force over k DEM steps against a trial that holds the spheres
+  // at their start. mesh_structures_at_soil_step steps the structures with a contact mesh at
+  // the DEM step inside the long step, with the k = 1 exchange at each; with the carrying body
+  // on a path the long step's Hermite interpolation reproduces, the dish and the soil must then
+  // follow the k = 1 run to round-off amplified by the soil's contacts, where the dish stepped
+  // at the long step differs at first order in h.
+  const HeldDishRun single = held_dish(1, false);
+  const HeldDishRun single_option = held_dish(1, true);
+  // No effect at k = 1: bitwise.
+  EXPECT_EQ(single.force, single_option.force);
+  EXPECT_EQ(single.particle_z, single_option.particle_z);
+  const HeldDishRun sub = held_dish(4, true);
+  const HeldDishRun old = held_dish(4, false);
+  const double sub_force = largest_force_difference(single, sub);
+  const double old_force = largest_force_difference(single, old);
+  const double sub_disp = (sub.displacement - single.displacement).norm() / single.displacement.norm();
+  const double old_disp = (old.displacement - single.displacement).norm() / single.displacement.norm();
+  std::printf("k = 4 against k = 1, largest force difference / peak, dish displacement: at the "
+              "soil step %.3e, %.3e; at the long step %.3e, %.3e\n",
+              sub_force, sub_disp, old_force, old_disp);
+  // Measured: see the printout and docs/theory/coupling.md section 7. The bound 1e-6 is far
+  // above round-off amplified over 374 contact steps and far below the long step's first-order
+  // difference (percent).
+  EXPECT_LT(sub_force, 1e-6);
+  EXPECT_LT(sub_disp, 1e-6);
+  EXPECT_GT(old_force, 1e-3);
+}
+
+}  // namespace
+}  // namespace touchdown::verification

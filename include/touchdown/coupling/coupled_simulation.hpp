@@ -113,6 +113,14 @@ struct CouplingOptions {
   /// (coupling_pinched_sphere_test). No effect without flexible structures; off reproduces the
   /// explicit exchange bit for bit.
   bool implicit_exchange = true;
+  /// Multi-rate (k > 1): the structures with a contact mesh (FlexibleStructureDescription::mesh
+  /// >= 0, the lander's footpad dishes) step at the soil's DEM step inside each long step, with
+  /// the k = 1 exchange (restart, trial, soil step, implicit step) at every DEM step and their
+  /// body's pose interpolated along the long step (Hermite position, slerp orientation); the
+  /// other structures and the multibody system keep the long step (docs/theory/coupling.md
+  /// section 7, "the second loop"). Off: every structure steps at the long step and its mesh
+  /// follows the rigid-elastic path (the earlier loop, bit for bit). No effect at k = 1.
+  bool mesh_structures_at_soil_step = false;
   /// Struts as the soil sees them (body_capsule.hpp, docs/theory/coupling.md section 2): capsule
   /// chains carried rigidly by their bodies or following the beam nodes of a structure, appended
   /// to the soil scene's capsules (indices soil_scene.capsules.size() + k). The soil's forces on
@@ -215,6 +223,18 @@ class CoupledSimulation {
                           const std::vector<Vec3>& x0, const std::vector<Vec3>& x1,
                           std::vector<Vec3>& positions, std::vector<Vec3>& velocities) const;
   void linearise_structure_contacts(std::size_t s);
+  /// The body's pose at DEM step `substep` of the long step that started in `start` (the body's
+  /// state now being the long step's predicted end): cubic Hermite position and velocity, slerp
+  /// orientation, linear angular velocity; the end state itself at substep = k.
+  BodyPose substep_pose(const mbd::BodyState& start, int body, int substep) const;
+  /// Multi-rate: the restart and trial step of the structures at the soil's step for DEM step
+  /// `substep`, their meshes placed at the trial; `poses` receives every body's substep pose.
+  void step_structures_at_soil_step_begin(int substep, const std::vector<mbd::BodyState>& start_states,
+                                          const std::vector<Vec3>& acceleration,
+                                          const std::vector<Vec3>& angular_acceleration,
+                                          const std::vector<std::vector<Vec3>>& start_forces,
+                                          std::vector<BodyPose>& poses,
+                                          const std::vector<BodyPose>& last_poses);
   double given_mesh_power(bool rigid_field) const;
   // Capsule chains (capsule parts of the loop, coupled_capsules.cpp).
   void validate_capsules(const Scene& soil_scene) const;
@@ -251,6 +271,10 @@ class CoupledSimulation {
   int multi_rate_ = 1;
   std::vector<FlexibleStructure> structures_;
   std::vector<int> structure_of_mesh_;  // -1: a rigid mesh
+  /// Per structure: steps at the DEM step inside the long step (mesh_structures_at_soil_step).
+  std::vector<bool> at_soil_step_;
+  /// Per mesh of such a structure: its vertices where the soil last met them (the trial's).
+  std::vector<std::vector<Vec3>> soil_step_vertices_;
   std::vector<BodyLoad> structure_loads_;
   std::vector<std::vector<Vec3>> start_positions_, start_velocities_;  // per mesh, long step start
   std::vector<std::vector<Vec3>> end_positions_, end_velocities_;      // per mesh, long step end
