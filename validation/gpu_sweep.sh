@@ -133,8 +133,8 @@ MOON="--mass 1000 --speed 4 --gravity 1.63"
 # any run (the reasons in docs/validation.md). Wall times from the measured s4 rows: a row is the
 # bed's GPU deposition (~4 s at 220 k spheres, first row of a bed only) + ~6 s of host set-up and
 # sampling + 0.64 ms per landing step at 220 k spheres (S2 and S7 solved for these), the flexible
-# level +2.2 ms per step (S3 against S2); 0.25 s of drop = 4260 steps at 0.05 of Rayleigh.
-# The nine rows: ~140 s, ~280 s at twice that, inside the 420 s budget on an existing build.
+# level +2.2 ms per step (S3 against S2); 0.4 s of drop = 6815 steps at 0.05 of Rayleigh.
+# The eight rows: ~135 s, ~270 s at twice that, inside the 420 s budget on an existing build.
 S5_SOIL="--no-bonds --rigid-walls"
 run5() {  # run5 NAME ...: a session-5 row (as run), refused without MU_R
   [[ $1 =~ $ONLY ]] || return 0
@@ -149,9 +149,10 @@ run5() {  # run5 NAME ...: a session-5 row (as run), refused without MU_R
   fi
   run "$@"
 }
-geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.25 ""
-# C0 (~13 s) the calibrated soil on the Eq. 6 bed (s4_r45_eq6's set-up: R = 45 mm, seed 1, levelled,
-# 0.05 of Rayleigh, buffered, struts on), 0.25 s. PREDICTION: pad penetration 30-100 mm (best guess
+geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.4 ""
+# C0 (~15 s) the calibrated soil on the Eq. 6 bed (s4_r45_eq6's set-up: R = 45 mm, seed 1, levelled,
+# 0.05 of Rayleigh, buffered, struts on), 0.4 s (0.25 s when first written; lengthened after the tiny-bed
+# preview, in which the pads were still sinking at 0.14 s). FIRST PREDICTION: pad penetration 30-100 mm (best guess
 # 60), peak leg force 90-125 kN (best guess 105), the second stage crushing, COM descent 220-320 mm,
 # no rebound (cabin v_z at 0.25 s within +-0.3 m/s), landing time 0.05-0.12 s. Reason (Terzaghi with
 # Vesic's factors for a 0.45 m circular pad, gamma = 7.85 kN/m^3): at 47.6 deg N_gamma = 456, N_q =
@@ -160,6 +161,10 @@ geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.25 ""
 # stops the pads within a few cm once the shear is mobilised (a few % of B in a dense bed, more for
 # these soft grains: hence 30-100 mm) and the buffers must take the ~0.2 m of COM travel the
 # 57.7 kJ needs: both stages crush, as on the bonded bed, but the plastic soil returns nothing.
+# REVISED after the CPU preview on the tiny bed (docs/validation.md; at mu_r = 0.3 the soil was
+# strong at its peak, ~42 deg, then ~31 deg at 0.3-0.4 m): for MU_R near 0.3 pads 0.3-0.7 m, peak
+# leg force 55-75 kN, the first stage crushing and the second not, no punch-through, no rebound;
+# for a MU_R well above 0.3 the first prediction's regime becomes possible.
 run5 s5_r45_eq6_mu           calibrated 0.045 1 0.05 1e-5 $S5_SOIL --rolling-friction "${MU_R:-0}"
 # C1 (~12 s) the control: the same soil at mu_r = 0 (the old unbonded soil), same bed, 0.5 s.
 # PREDICTION: no punch-through on the 1.94 m bed but deep: pads 0.7-1.1 m (best guess 0.9 m), leg
@@ -171,8 +176,8 @@ run5 s5_r45_eq6_mu           calibrated 0.045 1 0.05 1e-5 $S5_SOIL --rolling-fri
 # floor, the driver stops with rc 4 and a "punch-through" diagnosis.
 geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.5 ""
 run5 s5_r45_eq6_mu0          mu_r0      0.045 1 0.05 1e-5 $S5_SOIL --rolling-friction 0
-geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.25 ""
-# C2 (~19 s) C0 at the flexible level (the paper's structural level). PREDICTION: within +-5 % of C0 in
+geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.4 ""
+# C2 (~28 s) C0 at the flexible level (the paper's structural level). PREDICTION: within +-5 % of C0 in
 # force, +-3 % in penetration (S1/S0b and S3/S2 moved +2.6/-0.9 and -0.2/+0.8 %).
 run5 s5_r45_eq6_mu_flexible  calibrated 0.045 1 0.05 1e-5 $S5_SOIL --rolling-friction "${MU_R:-0}" --fidelity flexible --threads "$THREADS"
 geometry "$MOON_MARGIN" "$MOON_DEPTH" 1.0 "_moon"
@@ -186,20 +191,20 @@ geometry "$MOON_MARGIN" "$MOON_DEPTH" 1.0 "_moon"
 # shear, tan phi' = 2/3 tan 47.6 deg: 0.46 m). So a bed that really carries 47.6 deg is predicted
 # to stop the lander at about half the paper's depth or less.
 run5 s5_moon_r45_eq6_mu      calibrated 0.045 1 0.05 1e-5 $S5_SOIL --rolling-friction "${MU_R:-0}" $MOON
-geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.25 ""
-# C4 (~12 s) time-step check of C0 at 0.025 of Rayleigh (the validation's sensitivity requirement).
+geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.4 ""
+# C4 (~16 s) time-step check of C0 at 0.025 of Rayleigh (the validation's sensitivity requirement).
 # PREDICTION: within 3 % of C0 in penetration and COM descent, 7 % in the peak force (the bonded
 # checks: 1-3 % and up to 7 % for the contact-scale peak); the constant-torque model's chatter is a
 # per-step sign flip, so it is the quantity most likely to move with the step.
 run5 s5_r45_eq6_mu_dt025     calibrated 0.045 1 0.025 1e-5 $S5_SOIL --rolling-friction "${MU_R:-0}"
-# C5 (~7 s) particle size: R = 60 mm on the Eq. 6 bed (~93 k spheres). PREDICTION: within 20 % of
+# C5 (~8 s) particle size: R = 60 mm on the Eq. 6 bed (~93 k spheres). PREDICTION: within 20 % of
 # C0 in penetration, 0 to +20 % in force (the bonded beds: 60 mm was 20 % high in force, -11 % in
 # penetration): the 0.45 m pad spans 3.75 diameters at 60 mm against 5 at 45 mm, so its shear
 # mechanism is resolved more coarsely; the friction angle of the packing itself should not change.
 # (R = 35 mm, ~470 k spheres, ~30 s, was left out: its CPU dry run would need a 37 k-sphere tiny
 # bed, ~10 min on the shared machine, and the bonded R = 35/45 pair already showed 45 mm converged.)
 run5 s5_r60_eq6_mu           calibrated 0.060 1 0.05 1e-5 $S5_SOIL --rolling-friction "${MU_R:-0}"
-# C6 (~13 s) bed-to-bed scatter: C0 on the second deposition. PREDICTION: within 8 % of C0 in force
+# C6 (~15 s) bed-to-bed scatter: C0 on the second deposition. PREDICTION: within 8 % of C0 in force
 # and penetration (the bonded Eq. 6 pair: 4-5 %; the unbonded soil's peak is set by the grain
 # skeleton under the pad, more random than the bonded skeleton).
 run5 s5_r45_eq6_mu_seed2     calibrated 0.045 2 0.05 1e-5 $S5_SOIL --rolling-friction "${MU_R:-0}"
