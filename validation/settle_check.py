@@ -29,7 +29,6 @@ def main():
         last = f['frames'][names[-1]]
         pos = np.array(last['position'])
         rad = np.array(last['radius'])
-        mass_density = None
     rows = list(csv.DictReader(open(a.stem + '_history.csv')))
     t = np.array([float(r['time']) for r in rows])
     ke = np.array([float(r['translational_kinetic_energy']) + float(r['rotational_kinetic_energy']) for r in rows])
@@ -52,7 +51,7 @@ def report(a, t, ke, pos, rad, density=1370.0):
                 hit = t[i]
                 break
         print(f'tolerance {tol:g}: ' + (f'met at t = {hit:.2f} s' if hit is not None else 'never met'))
-    for tq in (1.0, 2.0, 3.0, 4.0, 5.0, t[-1]):
+    for tq in sorted({x for x in (1.0, 2.0, 3.0, 4.0, 5.0) if x < t[-1]} | {t[-1]}):
         i = int(np.argmin(abs(t - tq)))
         window = ratio[max(0, i - 50):i + 1]
         print(f't = {t[i]:.2f} s: KE / (M g d_max) = {ratio[i]:.3e} (last 0.5 s: min {window.min():.2e}, max {window.max():.2e})')
