@@ -51,7 +51,7 @@ def report(a, t, ke, pos, rad, density=1370.0):
                 hit = t[i]
                 break
         print(f'tolerance {tol:g}: ' + (f'met at t = {hit:.2f} s' if hit is not None else 'never met'))
-    for tq in sorted({x for x in (1.0, 2.0, 3.0, 4.0, 5.0) if x < t[-1]} | {t[-1]}):
+    for tq in sorted({x for x in (1.0, 2.0, 3.0, 4.0, 5.0) if x < t[-1] - 0.05} | {t[-1]}):
         i = int(np.argmin(abs(t - tq)))
         window = ratio[max(0, i - 50):i + 1]
         print(f't = {t[i]:.2f} s: KE / (M g d_max) = {ratio[i]:.3e} (last 0.5 s: min {window.min():.2e}, max {window.max():.2e})')
