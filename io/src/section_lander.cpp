@@ -194,14 +194,19 @@ void parse_lander(const std::optional<Value>& section, SceneBuilder& builder) {
   if (const auto v = m.optional("multi_rate_steps")) {
     d.multi_rate_steps = static_cast<int>(v->as_int(1, 1000));
     // Measured (docs/landing.md, multi-rate; theory/coupling.md section 7): at the flexible level
-    // k = 2 follows single rate on the lander's soil beds; at k = 4 a footpad dish rings up (before
-    // b7ff460 without bound: ledger closure -0.98 .. -3.9, leg forces x 4-35; since, a slower
-    // loop whose closure still rises past 6e-3 in 0.1 s on the quick scene).
-    if (d.fidelity == lander::LanderFidelity::flexible && d.multi_rate_steps > 2) {
-      v->fail(fmt::format("multi_rate_steps {} at `fidelity: flexible`: above 2 the soil-shell "
-                          "exchange is unstable on lander-scale soil beds (docs/landing.md, "
-                          "\"Multi-rate\"); use 1 or 2",
-                          d.multi_rate_steps));
+    // the footpad dishes rang up at k = 4 while they stepped at the long step (before b7ff460
+    // without bound; after it the quick scene's closure still rose past 6e-3 in 0.1 s). Since the
+    // dishes step at the DEM step inside the long step, k = 2, 3, 4 follow single rate on the
+    // quick scene (closure 1.4e-4, 1.5e-4, 5.3e-4 at 0.1 s against 1.4e-4, dish energy as at
+    // k = 1); larger k is not verified on a lander-scale bed.
+    constexpr int verified_flexible_multi_rate = 4;
+    if (d.fidelity == lander::LanderFidelity::flexible &&
+        d.multi_rate_steps > verified_flexible_multi_rate) {
+      v->fail(fmt::format("multi_rate_steps {} at `fidelity: flexible`: above {} the soil-shell "
+                          "exchange is not verified on lander-scale soil beds (docs/landing.md, "
+                          "\"Multi-rate\"); use 1 to {}",
+                          d.multi_rate_steps, verified_flexible_multi_rate,
+                          verified_flexible_multi_rate));
     }
   }
   if (const auto v = m.optional("strut_contacts")) {

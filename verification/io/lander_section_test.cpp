@@ -118,8 +118,11 @@ TEST(LanderSection, MistakesNameTheKey) {
   EXPECT_EQ(load(edit(flexible, "  clearance: 0.001\n", "  clearance: 0.001\n  multi_rate_steps: 2\n"))
                 .lander->description.multi_rate_steps,
             2);
-  expect_error(edit(flexible, "  clearance: 0.001\n", "  clearance: 0.001\n  multi_rate_steps: 4\n"),
-               "multi_rate_steps", "lander.multi_rate_steps", "unstable");
+  EXPECT_EQ(load(edit(flexible, "  clearance: 0.001\n", "  clearance: 0.001\n  multi_rate_steps: 4\n"))
+                .lander->description.multi_rate_steps,
+            4);  // the dishes at the DEM step inside the long step (theory/coupling.md section 7)
+  expect_error(edit(flexible, "  clearance: 0.001\n", "  clearance: 0.001\n  multi_rate_steps: 5\n"),
+               "multi_rate_steps", "lander.multi_rate_steps", "not verified");
   EXPECT_EQ(load(edit(t, "  clearance: 0.001\n", "  clearance: 0.001\n  multi_rate_steps: 4\n"))
                 .lander->description.multi_rate_steps,
             4);  // the buffered lander at k = 4 follows single rate (docs/landing.md)
