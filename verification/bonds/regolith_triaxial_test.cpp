@@ -147,13 +147,14 @@ TEST(TriaxialTest, PlaneStressesAgreeWithTheLoveWeberStressOfTheContacts) {
                "virial identity residual {:+.2e}\n",
                "xyz"[a], s.plane[a], s.love_weber[a], measure, s.inertial[a] / s.plane[a], identity);
     // The identity is exact algebra on the forces of one step; what is left is round-off of
-    // sums of ~2000 terms of ~1e5 Pa cancelling to the inertial term (measured < 1e-12):
+    // sums of ~2000 terms of ~1e5 Pa cancelling to the inertial term (measured <= 1.3e-12):
     // 1e-9 fails on any wrong sign, area, face or force reading (each an error of > 1e-3).
     EXPECT_NEAR(identity, 0.0, 1e-9);
     // The measure itself: the plane stress differs from the contacts' stress by the inertial
     // term and the face imbalance (the two faces' forces differ by the sample's momentum change),
-    // both set by the inertial number (I = 2e-3 here): measured 0.02-0.12 %; 0.5 % is four times
-    // the largest, and far below the 2-6 % of the stress ratio (s1 - s3)/(s1 + s3) that one
+    // both set by the inertial number (I = 2e-3 here): measured 0.01-0.03 % (0.02-0.12 % with
+    // servo gain 0.25); 0.5 % is four times the largest of either, and far below the 2-6 % of the
+    // stress ratio (s1 - s3)/(s1 + s3) that one
     // degree of friction angle is between 45 and 17 degrees.
     EXPECT_NEAR(measure, 0.0, 0.005);
   }
@@ -162,10 +163,11 @@ TEST(TriaxialTest, PlaneStressesAgreeWithTheLoveWeberStressOfTheContacts) {
 TEST(TriaxialTest, FrictionlessSpheresShearAtASmallFrictionAngle) {
   // Frictionless spheres (mu = 0, mu_r = 0) have a small but non-zero macroscopic friction from
   // the packing's geometry alone: sin(phi) ~ 0.1, phi ~ 5-8 deg (Peyneau & Roux, Phys. Rev. E 78,
-  // 011307, 2008; Azema et al. 2013). Measured with this spec over seeds 1-4: peak 7.1, 8.2, 9.0,
-  // 9.1 deg, critical (8-12 % strain) 5.6, 7.4, 7.6, 6.5 deg. Bounds: peak below 12 deg and
-  // critical below 10 deg (both about 3 standard deviations of the seeds above their largest
-  // value), and both above 3 deg (a sample with no shear strength at all, or a stress sign error,
+  // 011307, 2008; Azema et al. 2013). Measured with this spec over seeds 1-4: peak 8.1, 8.7, 8.7,
+  // 8.6 deg, critical (8-12 % strain) 6.3, 7.8, 7.6, 7.6 deg (servo gain 0.25: peak 7.1-9.1,
+  // critical 5.6-7.6). Bounds: peak below 12 deg and critical below 10 deg (about 3 standard
+  // deviations of the seeds, over both gains, above their largest value), and both above 3 deg
+  // (a sample with no shear strength at all, or a stress sign error,
   // fails it); frictional spheres (mu = 0.44) measure 17-20 deg, far outside.
   const TriaxialResult r = triaxial_test(small_sample(0.0, 0.0, 1));
   fmt::print("frictionless: phi_peak {:.2f} deg at {:.3f}, phi_cs {:.2f} +- {:.2f} deg, n0 {:.3f}, "
@@ -178,7 +180,7 @@ TEST(TriaxialTest, FrictionlessSpheresShearAtASmallFrictionAngle) {
   EXPECT_LT(r.critical_friction_angle_degrees, 10.0);
   EXPECT_GT(r.critical_friction_angle_degrees, 3.0);
   // Frictionless spheres jam isostatic: Z = 2 d = 6 contacts per sphere (rattlers included
-  // and the soft contacts at 100 kPa add a few: measured 6.38-6.41 over the seeds). 5.5-7.5
+  // and the soft contacts at 100 kPa add a few: measured 6.37-6.46 over the seeds). 5.5-7.5
   // separates them from frictional packings (Z 4.2-5.5 here).
   EXPECT_GT(r.initial_coordination, 5.5);
   EXPECT_LT(r.initial_coordination, 7.5);
@@ -186,12 +188,12 @@ TEST(TriaxialTest, FrictionlessSpheresShearAtASmallFrictionAngle) {
 
 TEST(TriaxialTest, LedgerClosesWithRollingResistance) {
   // With rolling resistance (mu_r = 0.1) the energy books of the whole test (consolidation, hold,
-  // shear; planes changing speed every step) close: measured (E + D - W - E0) / D = -1.1e-3 at
+  // shear; planes changing speed every step) close: measured (E + D - W - E0) / D = -1.35e-3 at
   // 100 kPa (-1.9e-4 at 25 kPa; the O(dt^2) quadrature of velocity Verlet, docs/theory/dem.md);
-  // 5e-3 is about five times the larger. The sliding work is the books' remainder
+  // 5e-3 is about four times the larger. The sliding work is the books' remainder
   // (EnergyReport::friction_work), so what this checks is the booking of the normal springs and
   // dampers, the rolling torques and the planes' work. It comes out negative with the
-  // constant-torque rolling law (-1.8e4 J here against +636 J without rolling resistance): the
+  // constant-torque rolling law (-2.3e4 J here against +636 J without rolling resistance): the
   // tangential forces and rolling torques together feed the spheres energy
   // (docs/verification/soil_calibration.md, "Finding"); the closing books say that this is the
   // discrete dynamics, not a booking error.

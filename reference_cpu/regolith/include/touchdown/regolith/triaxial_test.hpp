@@ -47,7 +47,11 @@ struct TriaxialSpec {
   double critical_state_from = 0.15;
   double critical_state_to = 0.25;
   double record_strain = 0.0025;  ///< axial strain between two records (stress averaged over it)
-  double servo_gain = 0.25;       ///< alpha above, in (0, 1]
+  /// alpha above, in (0, 1]. The spheres on a plane answer its move within a few steps, not at
+  /// once, so the stable alpha shrinks with the step: at 0.1 of the Rayleigh step 0.25 and 0.5
+  /// oscillated (the faces' mean stresses stuck 20 % apart) and 0.05 converged; at 0.2, 0.25
+  /// converged but agitated the sample more than 0.05 (docs/verification/soil_calibration.md).
+  double servo_gain = 0.05;
   /// Servo speed cap as a strain rate of the sample, times the axial rate (consolidation and the
   /// lateral planes while shearing).
   double servo_speed_factor = 2.0;
