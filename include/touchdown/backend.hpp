@@ -47,13 +47,16 @@ struct EnergyReport {
   /// of absorbing planes on their boundary particles (docs/theory/boundaries.md).
   double work_by_moving_walls = 0.0;
   double bond_elastic = 0.0;             ///< stored in intact parallel bonds
+  /// Stored in the elastic-plastic rolling springs, sum |M_r|^2 / (2 k_r) (0 under the
+  /// constant-torque law and in backends without it).
+  double rolling_elastic = 0.0;
   double bond_breakage_work = 0.0;       ///< released by bonds that broke (docs/theory/bonds.md)
   double boundary_damping_work = 0.0;    ///< absorbed by the Lysmer dashpots of absorbing planes
   std::int64_t broken_bonds = 0;         ///< bonds broken since the start (a count, not an energy)
 
   double mechanical() const {
     return translational_kinetic + rotational_kinetic + gravitational_potential + normal_elastic +
-           tangential_elastic + bond_elastic;
+           tangential_elastic + bond_elastic + rolling_elastic;
   }
   double dissipated() const {
     return normal_damping_work + tangential_damping_work + friction_work + rolling_friction_work +

@@ -37,6 +37,17 @@ enum class NormalForceModel {
   clipped_at_zero,
 };
 
+/// The rolling-resistance law of a material (docs/theory/dem.md, "Rolling resistance").
+enum class RollingModel {
+  /// Constant directional torque -mu_r R* f_n w_roll/|w_roll| (Ai et al. 2011 type A); no rest
+  /// state. The default.
+  constant_torque,
+  /// Elastic-plastic spring (Ai et al. 2011 type C, LIGGGHTS epsd2 without viscous part): a
+  /// stored rolling torque per contact with stiffness 2.25 S_n mu_r^2 R*^2, capped at mu_r R* f_n.
+  /// A pair uses it when either of its materials selects it. Sphere-sphere contacts only.
+  elastic_plastic,
+};
+
 /// One particle or wall material. Contact properties of a pair follow from the two materials
 /// (effective moduli; friction and restitution are taken as the mean of the two unless a
 /// MaterialPairOverride names the pair).
@@ -47,9 +58,10 @@ struct Material {
   double density = 0.0;         ///< kg/m^3 (particles only; ignored for walls)
   double restitution = 1.0;     ///< coefficient of normal restitution, in (0, 1]
   double friction = 0.0;        ///< Coulomb sliding friction coefficient, >= 0
-  /// Rolling friction coefficient (constant directional torque model), >= 0; 0 switches it off.
+  /// Rolling friction coefficient mu_r (law: rolling_model), >= 0; 0 switches it off.
   /// Not in the paper; off by default.
   double rolling_friction = 0.0;
+  RollingModel rolling_model = RollingModel::constant_torque;
   NormalForceModel normal_force_model = NormalForceModel::tension_allowed;
 };
 

@@ -20,7 +20,12 @@
 ///             damping part over-compensates the next step's damping and the friction force can
 ///             point along the slip. Resetting to -F_t / S_t keeps it opposed to the slip while
 ///             sliding: spring, increment and damping then all point the same way.)
-/// Rolling:    optional constant directional torque -mu_r R* max(f_n,0) w_roll/|w_roll|.
+/// Rolling:    optional, by pair.rolling_elastic_plastic (RollingModel):
+///             constant_torque: the directional torque -mu_r R* max(f_n,0) w_roll/|w_roll|;
+///             elastic_plastic (Ai et al. 2011 type C, LIGGGHTS epsd2 without viscous part): the
+///             stored torque M_r (rotated into the tangent plane, magnitude kept) is incremented
+///             by -k_r w_roll dt, k_r = 2.25 S_n mu_r^2 R*^2, and capped at mu_r R* f_n; it needs
+///             the caller's rolling history (a null history gives no rolling torque).
 
 #include "touchdown/contact/contact_inline.hpp"
 #include "touchdown/contact/contact_real.hpp"
@@ -51,12 +56,14 @@ struct ContactResponseT {
   RealVec3<Real> tangential_force;  ///< tangential part of `force` (after the Coulomb cap), N
   Real normal_elastic_energy = 0;   ///< (8/15) E* sqrt(R*) delta^(5/2), J
   Real tangential_elastic_energy = 0;  ///< S_t |xi|^2 / 2 after the update, J
+  Real rolling_elastic_energy = 0;     ///< |M_r|^2 / (2 k_r) after the update (elastic_plastic), J
   /// Work dissipated during this step (dt times the rate at the velocities passed in), J.
   Real normal_damping_work = 0;      ///< (f_n - f_spring) delta_dot dt
   Real tangential_damping_work = 0;  ///< gamma_t |v_t|^2 dt while sticking, else 0
   Real tangential_work = 0;          ///< -F_t . v_t dt: all work the tangential force removes
   Real rolling_work = 0;             ///< -M_r . w_roll dt
   bool sliding = false;
+  bool rolling_at_limit = false;     ///< elastic_plastic: |M_r| was capped at mu_r R* f_n
 };
 
 using ContactKinematics = ContactKinematicsT<double>;
@@ -84,12 +91,14 @@ TD_HOST_DEVICE TD_CONTACT_INLINE Vec3f rotate_into_tangent_plane(Vec3f xi, Vec3f
   return rotate_into_tangent_plane_t<float>(xi, normal);
 }
 
-/// Evaluates one contact for a step of length dt and updates its tangential history in place.
+/// Evaluates one contact for a step of length dt and updates its tangential history in place;
+/// `rolling_history` (the stored rolling torque on i, N m) is read and updated by the
+/// elastic-plastic rolling law and ignored by the constant-torque law (it may be null then).
 /// `Real` (double or float) is deduced from the pair and kinematics; the step is rounded to it.
 template <class Real>
 TD_HOST_DEVICE TD_CONTACT_INLINE ContactResponseT<Real> hertz_mindlin(
     const PairPropertiesT<Real>& pair, const ContactKinematicsT<Real>& k,
-    RealVec3<Real>& tangential_displacement, double time_step) {
+    RealVec3<Real>& tangential_displacement, double time_step, RealVec3<Real>* rolling_history) {
   const Real dt = static_cast<Real>(time_step);  // the identity for double
   using V = RealVec3<Real>;
   ContactResponseT<Real> out;
@@ -137,7 +146,31 @@ TD_HOST_DEVICE TD_CONTACT_INLINE ContactResponseT<Real> hertz_mindlin(
   out.force = -normal_force * n + tangential_force;
 
   // Optional rolling resistance.
-  if (pair.rolling_friction > Real(0) && normal_force > Real(0)) {
+  if (pair.rolling_elastic_plastic) {
+    // Elastic-plastic spring: stored torque, rotated with the contact like xi, incremented by
+    // the rolling rotation, capped at the plastic limit (the cap is where it dissipates).
+    if (rolling_history == nullptr) return out;
+    if (pair.rolling_friction > Real(0) && normal_force > Real(0)) {
+      const V w = k.relative_angular_velocity;
+      const V rolling = w - dot(w, n) * n;
+      const Real arm = pair.rolling_friction * k.effective_radius;
+      const Real rolling_stiffness = Real(2.25) * normal_stiffness * arm * arm;
+      V torque = rotate_into_tangent_plane_t<Real>(*rolling_history, n) -
+                 (rolling_stiffness * dt) * rolling;
+      const Real limit = arm * normal_force;
+      const Real magnitude_sq = squared_norm(torque);
+      if (magnitude_sq > limit * limit) {
+        out.rolling_at_limit = true;
+        torque *= limit / contact_sqrt(magnitude_sq);
+      }
+      *rolling_history = torque;
+      out.rolling_torque = torque;
+      out.rolling_elastic_energy = Real(0.5) * squared_norm(torque) / rolling_stiffness;
+      out.rolling_work = -dot(torque, rolling) * dt;
+    } else {
+      *rolling_history = V{};
+    }
+  } else if (pair.rolling_friction > Real(0) && normal_force > Real(0)) {
     const V w = k.relative_angular_velocity;
     const V rolling = w - dot(w, n) * n;
     const Real rolling_rate = contact_sqrt(dot(rolling, rolling));
@@ -148,6 +181,15 @@ TD_HOST_DEVICE TD_CONTACT_INLINE ContactResponseT<Real> hertz_mindlin(
     }
   }
   return out;
+}
+
+/// The law without a rolling history (constant-torque rolling; elastic-plastic pairs get no
+/// rolling torque: callers without a history slot refuse such pairs in scene validation).
+template <class Real>
+TD_HOST_DEVICE TD_CONTACT_INLINE ContactResponseT<Real> hertz_mindlin(
+    const PairPropertiesT<Real>& pair, const ContactKinematicsT<Real>& k,
+    RealVec3<Real>& tangential_displacement, double time_step) {
+  return hertz_mindlin<Real>(pair, k, tangential_displacement, time_step, nullptr);
 }
 
 }  // namespace touchdown

@@ -20,6 +20,8 @@ struct PairPropertiesT {
   Real effective_shear_modulus = 0;   ///< G* = [2(2-nu1)(1+nu1)/E1 + 2(2-nu2)(1+nu2)/E2]^-1, Pa
   Real friction = 0;                  ///< mu
   Real rolling_friction = 0;          ///< mu_r (0: off)
+  /// The rolling law: false = constant torque, true = elastic-plastic spring (RollingModel).
+  bool rolling_elastic_plastic = false;
   /// beta = ln(e) / sqrt(ln(e)^2 + pi^2), <= 0; 0 for e = 1.
   Real damping_ratio_beta = 0;
   bool tension_allowed = true;
@@ -35,6 +37,7 @@ TD_HOST_DEVICE inline PairPropertiesT<Real> pair_properties_as(const PairPropert
   out.effective_shear_modulus = static_cast<Real>(p.effective_shear_modulus);
   out.friction = static_cast<Real>(p.friction);
   out.rolling_friction = static_cast<Real>(p.rolling_friction);
+  out.rolling_elastic_plastic = p.rolling_elastic_plastic;
   out.damping_ratio_beta = static_cast<Real>(p.damping_ratio_beta);
   out.tension_allowed = p.tension_allowed;
   return out;
@@ -69,6 +72,8 @@ inline PairProperties make_pair_properties(const Material& a, const Material& b,
   }
   p.friction = friction;
   p.rolling_friction = rolling;
+  p.rolling_elastic_plastic = a.rolling_model == RollingModel::elastic_plastic ||
+                              b.rolling_model == RollingModel::elastic_plastic;
   p.damping_ratio_beta = damping_beta_from_restitution(restitution);
   p.tension_allowed = a.normal_force_model == NormalForceModel::tension_allowed &&
                       b.normal_force_model == NormalForceModel::tension_allowed;
