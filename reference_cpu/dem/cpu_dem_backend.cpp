@@ -47,7 +47,10 @@ CpuDemSimulation::CpuDemSimulation(const Scene& input, const BackendOptions& opt
   images_ = PeriodicImages(scene.periodic_box);
   material_count_ = scene.materials.size();
   pair_table_ = make_pair_property_table(scene);
-  for (const PairProperties& p : pair_table_) rolling_enabled_ |= p.rolling_friction > 0.0;
+  for (const PairProperties& p : pair_table_) {
+    rolling_enabled_ |= p.rolling_friction > 0.0;
+    rolling_history_enabled_ |= p.rolling_friction > 0.0 && p.rolling_elastic_plastic;
+  }
   planes_ = scene.planes;
   plane_states_.resize(planes_.size());
   plane_anchor_.resize(planes_.size());
@@ -238,9 +241,11 @@ void CpuDemSimulation::rebuild() {
   for (std::size_t p = 0; p < old_pairs; ++p) {
     contributions_[p].normal = pairs_.history[p];
     contributions_[p].spring_force = static_cast<double>(pairs_.partner[p]);  // exact
+    if (rolling_history_enabled_) contributions_[p].tangential_force = pairs_.rolling_history[p];
   }
   previous_row_start_.swap(pairs_.row_start);
   finder_.build_pairs_in_place(position_, radius_, skin_, images_, build_threads, pairs_);
+  if (rolling_history_enabled_) pairs_.rolling_history.assign(pairs_.size(), Vec3{});
   if (previous_row_start_.size() == pairs_.row_start.size()) {
     for_each_block([&](std::int64_t b) {
       const std::size_t begin = static_cast<std::size_t>(b) * kBlockSize;
@@ -251,14 +256,25 @@ void CpuDemSimulation::rebuild() {
         for (std::int32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
           const double j = static_cast<double>(pairs_.partner[p]);
           while (q < q_end && contributions_[q].spring_force < j) ++q;
-          if (q < q_end && contributions_[q].spring_force == j) pairs_.history[p] = contributions_[q].normal;
+          if (q < q_end && contributions_[q].spring_force == j) {
+            pairs_.history[p] = contributions_[q].normal;
+            if (rolling_history_enabled_) {
+              pairs_.rolling_history[p] = contributions_[q].tangential_force;
+            }
+          }
         }
       }
     });
   }
   contributions_.resize(pairs_.size());
-  walls_ =
+  WallList walls =
       NeighbourFinder::build_walls(position_, radius_, skin_, plane_states_, build_threads, walls_);
+  if (rolling_history_enabled_) {
+    if (walls_.rolling_history.size() != walls_.size()) walls_.rolling_history.assign(walls_.size(), Vec3{});
+    carry_history(walls_.row_start, walls_.plane, walls_.rolling_history, walls.row_start,
+                  walls.plane, walls.rolling_history, build_threads);
+  }
+  walls_ = std::move(walls);
   if (rolling_enabled_) rolling_torques_.resize(pairs_.size());
   bonds_.attach(pairs_);
   position_at_build_ = position_;
@@ -290,6 +306,7 @@ struct PairLoopArrays {
   Vec3* history;
   PairContribution* out;
   Vec3* rolling;  ///< null without rolling resistance
+  Vec3* rolling_history;  ///< null without an elastic-plastic rolling pair
 };
 
 /// The contacts of rows [begin, end) for a step of `history_dt`; partial sums into `totals`.
@@ -316,6 +333,7 @@ void pair_rows(const PairLoopArrays a, std::size_t begin, std::size_t end, doubl
         a.history[p] = Vec3{};
         a.out[p] = PairContribution{};
         if (a.rolling != nullptr) a.rolling[p] = Vec3{};
+        if (a.rolling_history != nullptr) a.rolling_history[p] = Vec3{};
         const double bonded_overlap = ri + rj - norm(offset);
         if (bonded_overlap > 0.0) {
           totals.overlap.offer(bonded_overlap, std::min(ri, rj), static_cast<std::int64_t>(i), j,
@@ -329,6 +347,7 @@ void pair_rows(const PairLoopArrays a, std::size_t begin, std::size_t end, doubl
         a.history[p] = Vec3{};
         a.out[p] = PairContribution{};
         if (a.rolling != nullptr) a.rolling[p] = Vec3{};
+        if (a.rolling_history != nullptr) a.rolling_history[p] = Vec3{};
         // Coincident centres have no contact normal; they are the deepest overlap there is.
         if (squared_norm(offset) == 0.0) {
           totals.overlap.offer(ri + rj, std::min(ri, rj), static_cast<std::int64_t>(i), j, -1);
@@ -336,7 +355,8 @@ void pair_rows(const PairLoopArrays a, std::size_t begin, std::size_t end, doubl
         continue;
       }
       const ContactResponse r =
-          hertz_mindlin(row_properties[a.material[j]], c.kinematics, a.history[p], history_dt);
+          hertz_mindlin(row_properties[a.material[j]], c.kinematics, a.history[p], history_dt,
+                        a.rolling_history != nullptr ? a.rolling_history + p : nullptr);
       PairContribution& o = a.out[p];
       o.normal = c.kinematics.normal;
       o.spring_force = r.normal_spring_force;
@@ -347,6 +367,7 @@ void pair_rows(const PairLoopArrays a, std::size_t begin, std::size_t end, doubl
       totals.normal_elastic += r.normal_elastic_energy;
       totals.tangential_elastic += r.tangential_elastic_energy;
       totals.tangential_damping_work += r.tangential_damping_work;
+      totals.rolling_elastic += r.rolling_elastic_energy;
       ++totals.contacts;
       // omega^2 = S_n / m* of the stiffest contact (compared by a product: no division).
       if (r.normal_stiffness > totals.max_frequency_squared * c.kinematics.effective_mass) {
@@ -384,6 +405,7 @@ void CpuDemSimulation::compute_pair_contacts(double history_dt) {
   a.history = pairs_.history.data();
   a.out = contributions_.data();
   a.rolling = rolling_enabled_ ? rolling_torques_.data() : nullptr;
+  a.rolling_history = rolling_history_enabled_ ? pairs_.rolling_history.data() : nullptr;
   const std::size_t n = position_.size();
   const std::int64_t blocks = static_cast<std::int64_t>(block_count());
   PairBlockTotals* block_totals = pair_blocks_.data();
@@ -435,6 +457,7 @@ struct GatherArrays {
   const MeshWallSet* meshes;
   const CapsuleWallSet* capsules;
   bool with_rolling;
+  bool with_rolling_history;  ///< the planes' elastic-plastic rolling history (walls->rolling_history)
   bool with_bonds;
   bool with_absorbing;
 };
@@ -482,6 +505,7 @@ void gather_rows(const GatherArrays a, std::size_t begin, std::size_t end, doubl
       const std::size_t k = static_cast<std::size_t>(a.walls->plane[w]);
       if (a.with_absorbing && a.absorbing->replaces_contact(i, a.walls->plane[w])) {
         a.walls->history[w] = Vec3{};  // this plane acts on i as its Lysmer boundary (below)
+        if (a.with_rolling_history) a.walls->rolling_history[w] = Vec3{};
         continue;
       }
       const PlaneState& plane = a.plane_states[k];
@@ -491,13 +515,15 @@ void gather_rows(const GatherArrays a, std::size_t begin, std::size_t end, doubl
                                 a.angular_velocity[i], plane.point, plane.normal, plane_velocity,
                                 c)) {
         a.walls->history[w] = Vec3{};
+        if (a.with_rolling_history) a.walls->rolling_history[w] = Vec3{};
         continue;
       }
       const PairProperties& properties =
           a.pair_table[static_cast<std::size_t>(a.material[i]) * a.material_count +
                       static_cast<std::size_t>(a.planes[k].material)];
       const ContactResponse r =
-          hertz_mindlin(properties, c.kinematics, a.walls->history[w], history_dt);
+          hertz_mindlin(properties, c.kinematics, a.walls->history[w], history_dt,
+                        a.with_rolling_history ? &a.walls->rolling_history[w] : nullptr);
       const Vec3 normal = c.kinematics.normal;
       const Vec3 d = (-(r.normal_force - r.normal_spring_force)) * normal;
       const Vec3 wall_force = (-r.normal_spring_force) * normal + d + r.tangential_force;
@@ -522,6 +548,7 @@ void gather_rows(const GatherArrays a, std::size_t begin, std::size_t end, doubl
       totals.normal_elastic += r.normal_elastic_energy;
       totals.tangential_elastic += r.tangential_elastic_energy;
       totals.tangential_damping_work += r.tangential_damping_work;
+      totals.rolling_elastic += r.rolling_elastic_energy;
       ++totals.contacts;
       totals.max_frequency_squared =
           std::max(totals.max_frequency_squared, r.normal_stiffness / a.mass[i]);
@@ -624,6 +651,7 @@ void CpuDemSimulation::gather_and_kick(double history_dt, double half_step) {
   a.meshes = &meshes_;
   a.capsules = &capsules_;
   a.with_rolling = rolling_enabled_;
+  a.with_rolling_history = rolling_history_enabled_;
   a.with_bonds = !bonds_.empty();          // the usual loose bed pays nothing for
   a.with_absorbing = !absorbing_.empty();  // bonds and boundaries it does not have
   const std::int64_t blocks = static_cast<std::int64_t>(block_count());
@@ -645,6 +673,7 @@ void CpuDemSimulation::gather_and_kick(double history_dt, double half_step) {
   double normal_elastic = 0.0;
   double tangential_elastic = 0.0;
   double tangential_damping_work = 0.0;
+  double rolling_elastic = 0.0;
   double normal_damping_rate = 0.0;
   double tangential_rate = 0.0;
   double rolling_rate = 0.0;
@@ -661,6 +690,7 @@ void CpuDemSimulation::gather_and_kick(double history_dt, double half_step) {
     normal_elastic += pb.normal_elastic + gb.normal_elastic;
     tangential_elastic += pb.tangential_elastic + gb.tangential_elastic;
     tangential_damping_work += pb.tangential_damping_work + gb.tangential_damping_work;
+    rolling_elastic += pb.rolling_elastic + gb.rolling_elastic;
     normal_damping_rate += gb.normal_damping_rate;
     tangential_rate += gb.tangential_rate;
     rolling_rate += gb.rolling_rate;
@@ -704,6 +734,7 @@ void CpuDemSimulation::gather_and_kick(double history_dt, double half_step) {
   boundary_damping_rate_ = boundary_damping_rate;
   normal_elastic_ = normal_elastic;
   tangential_elastic_ = tangential_elastic;
+  rolling_elastic_ = rolling_elastic;
   particle_contacts_ = particle_contacts;
   wall_contacts_ = wall_contacts;
   overlap_ = overlap;
@@ -858,7 +889,10 @@ EnergyReport CpuDemSimulation::energies() const {
   // The tangential spring is not a potential (its stiffness changes with the overlap): what the
   // tangential forces removed and is neither stored nor damped counts as sliding friction.
   e.friction_work = tangential_work_ - tangential_elastic_ - tangential_damping_work_;
-  e.rolling_friction_work = rolling_work_;
+  // Likewise the elastic-plastic rolling spring: its stored part is elastic, the rest (the cap
+  // and the stiffness change) is rolling friction. 0 stored under the constant-torque law.
+  e.rolling_elastic = rolling_elastic_;
+  e.rolling_friction_work = rolling_work_ - rolling_elastic_;
   e.work_by_moving_walls = wall_work_;
   return e;
 }

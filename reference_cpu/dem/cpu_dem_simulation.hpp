@@ -80,6 +80,7 @@ struct PairBlockTotals {
   double normal_elastic = 0.0;
   double tangential_elastic = 0.0;
   double tangential_damping_work = 0.0;
+  double rolling_elastic = 0.0;  ///< stored in the elastic-plastic rolling springs, J
   std::int64_t contacts = 0;
   double max_frequency_squared = 0.0;  ///< S_n / m* of the stiffest contact
   OverlapRecord overlap;
@@ -94,6 +95,7 @@ struct GatherBlockTotals {
   double boundary_damping_rate = 0.0;  ///< power absorbed by the Lysmer dashpots, W
   double normal_elastic = 0.0;       ///< wall contacts
   double tangential_elastic = 0.0;   ///< wall contacts
+  double rolling_elastic = 0.0;      ///< plane contacts' elastic-plastic rolling springs
   double tangential_damping_work = 0.0;
   std::int64_t contacts = 0;
   double max_frequency_squared = 0.0;
@@ -182,6 +184,7 @@ class CpuDemSimulation final : public Backend {
   std::size_t material_count_ = 0;
   std::vector<PairProperties> pair_table_;
   bool rolling_enabled_ = false;
+  bool rolling_history_enabled_ = false;  ///< some pair uses the elastic-plastic rolling law
   std::vector<Plane> planes_;
   std::vector<PlaneState> plane_states_;
   /// A plane's point is plane_anchor_[k] + (step - plane_anchor_step_[k]) dt velocity: the scene's
@@ -240,6 +243,7 @@ class CpuDemSimulation final : public Backend {
   // Energy ledger (docs/theory/dem.md, "Energy").
   double normal_elastic_ = 0.0;
   double tangential_elastic_ = 0.0;
+  double rolling_elastic_ = 0.0;  ///< elastic-plastic rolling springs, |M_r|^2 / (2 k_r)
   double normal_damping_work_ = 0.0;
   double tangential_work_ = 0.0;
   double tangential_damping_work_ = 0.0;

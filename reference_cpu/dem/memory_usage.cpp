@@ -23,8 +23,12 @@ MemoryUsage CpuDemSimulation::memory_usage() const {
       bytes_of(radius_) + bytes_of(mass_) + bytes_of(inverse_mass_) + bytes_of(inverse_inertia_) +
           bytes_of(material_));
   add("particles: position at the last neighbour build", bytes_of(position_at_build_));
-  add("pairs: rows, partners, images, transpose", pairs_.memory_bytes() - bytes_of(pairs_.history));
+  add("pairs: rows, partners, images, transpose",
+      pairs_.memory_bytes() - bytes_of(pairs_.history) - bytes_of(pairs_.rolling_history));
   add("pairs: tangential history", bytes_of(pairs_.history));
+  if (!pairs_.rolling_history.empty()) {
+    add("pairs: rolling history", bytes_of(pairs_.rolling_history));
+  }
   add("pairs: force contributions for the gather", bytes_of(contributions_));
   add("pairs: row starts before a rebuild", bytes_of(previous_row_start_));
   add("pairs: rolling torques", bytes_of(rolling_torques_));

@@ -57,11 +57,12 @@ void carry_history(const std::vector<std::int32_t>& old_start,
 
 std::size_t PairList::memory_bytes() const {
   return bytes_of(row_start) + bytes_of(partner) + bytes_of(image) + bytes_of(history) +
+         bytes_of(rolling_history) +
          bytes_of(partner_row_start) + bytes_of(partner_pairs);
 }
 
 std::size_t WallList::memory_bytes() const {
-  return bytes_of(row_start) + bytes_of(plane) + bytes_of(history);
+  return bytes_of(row_start) + bytes_of(plane) + bytes_of(history) + bytes_of(rolling_history);
 }
 
 std::size_t NeighbourFinder::memory_bytes() const {

@@ -23,6 +23,9 @@ struct PairList {
   std::vector<std::int32_t> partner;            ///< j > i of each pair
   std::vector<std::uint8_t> image;              ///< periodic image code of j (empty: none)
   std::vector<Vec3> history;                    ///< tangential displacement xi of each pair, m
+  /// Stored rolling torque on i of each pair (elastic-plastic rolling law), N m; empty without
+  /// such a pair. The finder leaves it alone: CpuDemSimulation::rebuild carries it like history.
+  std::vector<Vec3> rolling_history;
   std::vector<std::int32_t> partner_row_start;  ///< N + 1 offsets into partner_pairs
   std::vector<std::int32_t> partner_pairs;      ///< pairs in which the particle is j, ascending
 
@@ -35,6 +38,9 @@ struct WallList {
   std::vector<std::int32_t> row_start;  ///< N + 1 offsets
   std::vector<std::int32_t> plane;      ///< index into Scene::planes
   std::vector<Vec3> history;            ///< tangential displacement of each candidate, m
+  /// Stored rolling torque of each candidate (elastic-plastic rolling law), N m; empty without
+  /// it. build_walls leaves it empty: CpuDemSimulation::rebuild carries it.
+  std::vector<Vec3> rolling_history;
 
   std::size_t size() const { return plane.size(); }
   std::size_t memory_bytes() const;

@@ -8,6 +8,7 @@
 
 #include <fmt/core.h>
 
+#include "touchdown/contact/pair_properties.hpp"
 #include "touchdown/errors.hpp"
 
 namespace touchdown::reference_cpu {
@@ -164,6 +165,38 @@ void validate_planes(Scene& scene) {
   }
 }
 
+/// The elastic-plastic rolling law keeps a torque per contact, which the sphere-sphere and
+/// sphere-plane contacts store: a mesh or capsule pair with rolling friction under it is refused.
+void validate_rolling_models(const Scene& scene, const std::vector<bool>& used_by_particles) {
+  bool any = false;
+  for (const Material& m : scene.materials) any |= m.rolling_model == RollingModel::elastic_plastic;
+  if (!any) return;
+  const std::vector<PairProperties> table = make_pair_property_table(scene);
+  const std::size_t n = scene.materials.size();
+  const auto check = [&](const std::string& wall_key, int wall_material) {
+    // A bad index is refused where the wall is set up (MeshWallSet, CapsuleWallSet).
+    if (wall_material < 0 || static_cast<std::size_t>(wall_material) >= n) return;
+    for (std::size_t m = 0; m < n; ++m) {
+      if (!used_by_particles[m]) continue;
+      const PairProperties& p = table[m * n + static_cast<std::size_t>(wall_material)];
+      if (p.rolling_friction > 0.0 && p.rolling_elastic_plastic) {
+        reject(fmt::format(
+            "{} (material \"{}\") and particle material \"{}\": rolling_model elastic_plastic "
+            "with rolling_friction {} is implemented for sphere-sphere and sphere-plane contacts only; set the "
+            "pair's rolling_friction to 0 (material_pairs) or use rolling_model constant_torque",
+            wall_key, scene.materials[static_cast<std::size_t>(wall_material)].name,
+            scene.materials[m].name, p.rolling_friction));
+      }
+    }
+  };
+  for (std::size_t k = 0; k < scene.meshes.size(); ++k) {
+    check(fmt::format("meshes[{}]", k), scene.meshes[k].material);
+  }
+  for (std::size_t k = 0; k < scene.capsules.size(); ++k) {
+    check(fmt::format("capsules[{}]", k), scene.capsules[k].material);
+  }
+}
+
 }  // namespace
 
 double effective_skin(const Scene& scene) {
@@ -194,6 +227,7 @@ Scene validated_scene(const Scene& input) {
   }
   validate_periodic_box(scene, effective_skin(scene));
   validate_planes(scene);
+  validate_rolling_models(scene, used);
   return scene;
 }
 
