@@ -33,6 +33,8 @@ touchdown_add_test(NAME dem_contact_law_test SOURCES contact_law_test.cpp
                    LIBS touchdown_dem_test_support)
 touchdown_add_test(NAME dem_contact_float_test SOURCES contact_float_test.cpp
                    LIBS touchdown_dem_test_support)
+touchdown_add_test(NAME dem_rolling_elastic_plastic_test SOURCES rolling_elastic_plastic_test.cpp
+                   LIBS touchdown_dem_test_support)
 # Capsule (beam) walls: the shared per-particle routine and the backend (docs/verification/coupling.md);
 # they share the soil-structure helpers of verification/coupling.
 touchdown_add_test(NAME dem_sphere_capsule_chain_test SOURCES sphere_capsule_chain_test.cpp
