@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "touchdown/contact/pair_properties.hpp"
 #include "touchdown/errors.hpp"
 
 namespace touchdown::cuda_dem {
@@ -189,6 +190,19 @@ Scene checked_scene(const Scene& input) {
     check_material(scene.materials[k], k, used[k]);
   }
   check_overrides(scene);
+  // The elastic-plastic rolling law needs a stored torque per contact, which the device contact
+  // slots (layout.hpp) do not have: refuse rather than run the constant-torque law instead.
+  for (std::size_t k = 0; k < scene.materials.size(); ++k) {
+    if (scene.materials[k].rolling_model != RollingModel::elastic_plastic) continue;
+    for (const PairProperties& p : make_pair_property_table(scene)) {
+      if (p.rolling_friction > 0.0 && p.rolling_elastic_plastic) {
+        throw BackendUnavailableError(fmt::format(
+            "materials[{}] (\"{}\"): rolling_model elastic_plastic is not implemented by the CUDA "
+            "backend (constant_torque only); run it on the CPU reference",
+            k, scene.materials[k].name));
+      }
+    }
+  }
   finite_vector("gravity", scene.gravity);
   positive("time.step", scene.time.step);
   if (scene.neighbours.skin) positive("neighbours.skin", *scene.neighbours.skin);
