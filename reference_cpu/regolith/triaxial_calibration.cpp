@@ -37,6 +37,10 @@ int main(int argc, char** argv) {
   app.add_option("--friction", spec.soil.friction, "sphere-sphere sliding friction (paper: 0.44)");
   app.add_option("--restitution", spec.soil.restitution, "restitution (paper: 0.35)");
   app.add_option("--rolling", rollings, "sphere-sphere rolling friction values (paper: 0)");
+  std::string rolling_model = "constant_torque";
+  app.add_option("--rolling-model", rolling_model,
+                 "rolling law: constant_torque (default) or elastic_plastic (docs/theory/dem.md)")
+      ->check(CLI::IsMember({"constant_torque", "elastic_plastic"}));
   app.add_option("--confining", confinings, "confining stresses sigma_3, Pa");
   app.add_option("--radius", radii, "min and max radius, m")->expected(2);
   app.add_option("--inertial-number", spec.inertial_number, "target inertial number");
@@ -58,6 +62,9 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "CPU threads (0: all)");
   app.add_flag("--curves", curves, "print each run's records");
   CLI11_PARSE(app, argc, argv);
+  spec.soil.rolling_model = rolling_model == "elastic_plastic" ? RollingModel::elastic_plastic
+                                                               : RollingModel::constant_torque;
+  fmt::print("rolling model: {}\n", rolling_model);
   spec.sizes = {radii[0], radii[1]};
   spec.deposition_gravity = {0.0, 0.0, -gravity};
   spec.options.threads = threads;
