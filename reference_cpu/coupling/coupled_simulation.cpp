@@ -725,9 +725,11 @@ void CoupledSimulation::long_step() {
   end_vertex_states();
   std::vector<BodyPose> substep_poses(nb), last_poses(nb);
   for (int j = 1; j <= k; ++j) {
-    if (k > 1) step_structures_at_soil_step_begin(j, start_states, end_acceleration,
-                                                  end_angular_acceleration, start_forces,
-                                                  substep_poses, last_poses);
+    if (k > 1) {
+      step_structures_at_soil_step_begin(j, start_states, end_acceleration, end_angular_acceleration,
+                                         start_forces, substep_poses, last_poses);
+      lap(mark, phase_times_.structure_seconds);
+    }
     place_meshes_at(j);
     lap(mark, phase_times_.exchange_seconds);
     soil_->advance(1);
@@ -735,6 +737,7 @@ void CoupledSimulation::long_step() {
     contacts_ = soil_->mesh_contacts();
     read_capsule_contacts();
     if (k > 1) {
+      lap(mark, phase_times_.exchange_seconds);
       // The structures at the soil's step finish their DEM step with the soil's forces now
       // (the k = 1 exchange: implicit in the contacts linearised at this DEM step, h = dt).
       for (std::size_t s = 0; s < ns; ++s) {
@@ -747,6 +750,7 @@ void CoupledSimulation::long_step() {
                                                   end_angular_acceleration[body], f);
       }
       last_poses = substep_poses;
+      lap(mark, phase_times_.structure_seconds);
     }
     const Vec3 wall_force = other_wall_force();
     external_impulse_ += (0.5 * dt_) * (wall_force_ + wall_force) + (dt_ * total_mass_) * gravity_;
