@@ -24,6 +24,11 @@ void parse_materials(const std::optional<Value>& section, SceneBuilder& builder)
     material.restitution = m.required_number("restitution", Bounds::open_closed(0.0, 1.0));
     material.friction = m.required_number("friction", Bounds::non_negative());
     material.rolling_friction = m.number("rolling_friction", 0.0, Bounds::non_negative());
+    if (const auto model = m.optional("rolling_model")) {
+      material.rolling_model = model->as_enum<RollingModel>(
+          {{"constant_torque", RollingModel::constant_torque},
+           {"elastic_plastic", RollingModel::elastic_plastic}});
+    }
     if (const auto model = m.optional("normal_force_model")) {
       material.normal_force_model = model->as_enum<NormalForceModel>(
           {{"tension_allowed", NormalForceModel::tension_allowed},

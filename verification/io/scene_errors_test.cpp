@@ -250,6 +250,14 @@ TEST(SceneErrors, ProbeOfAParticleThatDoesNotExist) {
                "no such particle: the scene has 33");
 }
 
+TEST(SceneErrors, UnknownRollingModelNamesFileLineAndKey) {
+  const std::string text =
+      edit(valid_scene_text(), "    friction: 0.5", "    friction: 0.5\n    rolling_model: spring");
+  expect_error(text,
+               "test.yaml:" + location_of(text, "spring") + ": materials.soil.rolling_model: ",
+               "expected one of: constant_torque, elastic_plastic");
+}
+
 TEST(SceneErrors, UnknownWordForAnEnumListsTheChoices) {
   const std::string text = edit(valid_scene_text(), "quantity: position", "quantity: place");
   expect_error(text, "test.yaml:" + location_of(text, "place") + ": output.probes[0].quantity: ",

@@ -23,6 +23,17 @@ TEST(SceneLoader, ReadsMaterialsInFileOrderWithAllProperties) {
   EXPECT_EQ(f.scene.materials[1].name, "steel");
 }
 
+TEST(SceneLoader, RollingModelDefaultsToConstantTorqueAndReadsElasticPlastic) {
+  EXPECT_EQ(load(valid_scene_text()).scene.materials[0].rolling_model,
+            RollingModel::constant_torque);
+  std::string text = valid_scene_text();
+  text.replace(text.find("    friction: 0.5"), 17,
+               "    friction: 0.5\n    rolling_friction: 0.2\n    rolling_model: elastic_plastic");
+  const SceneFile f = load(text);
+  EXPECT_EQ(f.scene.materials[0].rolling_model, RollingModel::elastic_plastic);
+  EXPECT_EQ(f.scene.materials[1].rolling_model, RollingModel::constant_torque);
+}
+
 TEST(SceneLoader, PairOverrideNamesBothMaterialsByIndex) {
   const SceneFile f = load(valid_scene_text());
   ASSERT_EQ(f.scene.pair_overrides.size(), 1u);
