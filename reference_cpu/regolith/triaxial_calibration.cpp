@@ -61,6 +61,8 @@ int main(int argc, char** argv) {
   app.add_option("--step-fraction", spec.time_step_fraction, "time step / Rayleigh step");
   app.add_option("--threads", threads, "CPU threads (0: all)");
   app.add_flag("--curves", curves, "print each run's records");
+  app.add_flag("--deposit-without-rolling", spec.deposit_without_rolling,
+               "deposit at rolling friction 0, then switch it on (as the landing beds)");
   CLI11_PARSE(app, argc, argv);
   spec.soil.rolling_model = rolling_model == "elastic_plastic" ? RollingModel::elastic_plastic
                                                                : RollingModel::constant_torque;

@@ -202,6 +202,7 @@ TriaxialResult triaxial_test(const TriaxialSpec& spec) {
   BedSpec bed_spec;
   bed_spec.particle_material = spec.soil;
   bed_spec.particle_material.name = "soil";
+  if (spec.deposit_without_rolling) bed_spec.particle_material.rolling_friction = 0.0;
   bed_spec.wall_material = bed_spec.particle_material;
   bed_spec.wall_material.name = "wall";
   bed_spec.sizes = spec.sizes;
@@ -222,7 +223,9 @@ TriaxialResult triaxial_test(const TriaxialSpec& spec) {
   wall.name = "wall";
   wall.friction = 0.0;
   wall.rolling_friction = 0.0;
-  scene.materials = {bed_spec.particle_material, wall};
+  Material soil = spec.soil;
+  soil.name = "soil";
+  scene.materials = {soil, wall};
   MaterialPairOverride smooth;
   smooth.material_a = 0;
   smooth.material_b = 1;

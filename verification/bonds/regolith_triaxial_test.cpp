@@ -209,12 +209,13 @@ TEST(TriaxialTest, LedgerClosesWithRollingResistance) {
 // mu_r over 0, 0.1, 0.3. The constant-torque law fails it at the landing time step (measured,
 // 1750-1900 spheres at 25 kPa: phi_peak 20.2, 18.5, 17.0 deg; docs/verification/
 // soil_calibration.md): with it the tangential forces and rolling torques feed the spheres
-// energy and the sample is agitated. Enable once the rolling law has
-// a rest state (a step-limited torque or an elastic-plastic spring-dashpot law).
-TEST(TriaxialTest, DISABLED_FrictionAngleRisesWithRollingResistance) {
+// energy and the sample is agitated. The elastic-plastic law (a rest state) passes it
+// (soil_calibration.md section 7; with the constant-torque law this test fails).
+TEST(TriaxialTest, FrictionAngleRisesWithElasticPlasticRollingResistance) {
   double last = -1.0;
   for (double rolling : {0.0, 0.1, 0.3}) {
     TriaxialSpec spec = small_sample(0.44, rolling, 1);
+    spec.soil.rolling_model = RollingModel::elastic_plastic;
     spec.confining_stress = 25e3;
     spec.deposition_kinetic_tolerance = 1e-4;
     const TriaxialResult r = triaxial_test(spec);

@@ -69,6 +69,10 @@ struct TriaxialSpec {
   /// looser tolerance can be needed for them.
   double deposition_kinetic_tolerance = 1e-6;
   double max_deposition_time = 20.0;  ///< s
+  /// Deposit with rolling friction 0 and switch the soil's rolling friction on for the closed
+  /// box, as the landing beds are made (touchdown_earth_drop --rolling-friction). Default off:
+  /// the deposition uses the soil as given.
+  bool deposit_without_rolling = false;
   std::uint64_t seed = 1;
   double time_step_fraction = 0.2;  ///< of the Rayleigh step
   BackendOptions options;
