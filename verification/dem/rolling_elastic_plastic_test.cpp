@@ -113,19 +113,23 @@ TEST(RollingElasticPlastic, ATorqueBelowTheCapComesToRestOnTheRollingSpring) {
               "stored %.6e J (expected %.6e)\n",
               o.angle, rest_angle, max_angle, o.rate * o.period(), o.torque, -applied_torque,
               o.stored, 0.5 * applied_torque * applied_torque / o.stiffness);
-  // The cosine ramp over 20 periods leaves a residual oscillation of relative amplitude
-  // ~ (pi / (20 x 2 pi))^2 / ... << 1e-3 (adiabatic): 1e-3 of the rest angle bounds it with
-  // margin (measured 5e-6). A law without a rest state (the constant torque) fails this at once:
-  // it has no stiffness and the rotation grows without bound.
+  // The cosine ramp over T_ramp = 20 periods jumps in its second derivative at both ends,
+  // which leaves an undamped residual oscillation of relative amplitude ~ (T / (2 T_ramp))^2 =
+  // 6.3e-4 (measured 6.3e-4 in angle and torque): 1e-3 of the rest angle bounds it. A law without
+  // a rest state (the constant torque) fails this at once: it has no stiffness and the rotation
+  // grows without bound.
   EXPECT_NEAR(o.angle, rest_angle, 1e-3 * rest_angle);
   EXPECT_LT(max_angle, 1.001 * rest_angle);
   EXPECT_LT(std::fabs(o.rate) * o.period(), 1e-2 * rest_angle);
   EXPECT_NEAR(o.torque, -applied_torque, 1e-3 * applied_torque);
   const double expected_energy = 0.5 * applied_torque * applied_torque / o.stiffness;
-  EXPECT_NEAR(o.stored, expected_energy, 2e-3 * expected_energy);  // (1e-3 in M)^2 -> 2e-3
+  // Twice the torque's relative residual (measured 1.25e-3).
+  EXPECT_NEAR(o.stored, expected_energy, 2e-3 * expected_energy);
   // Below the cap nothing is dissipated: the law's work is what the spring stores, up to the
-  // rectangle rule of sum M_{n+1} dtheta_n against int M dtheta, O(dt) per unit of rotation
-  // that telescopes to O(dt^2) (a symmetric difference); 1e-3 bounds it (measured 1e-6).
+  // law's rectangle rule (rolling_work = -M_{n+1} . w dt): k sum theta_{n+1} dtheta =
+  // k theta^2 / 2 + (k/2) sum dtheta^2, an O(dt) excess (measured 6.2e-4; the backend's ledger
+  // books the trapezoid instead). Bound 1e-3.
+  std::printf("rest: (work - stored) / stored %.3e\n", (o.work - o.stored) / expected_energy);
   EXPECT_NEAR(o.work, o.stored, 1e-3 * expected_energy);
 }
 
@@ -151,9 +155,11 @@ TEST(RollingElasticPlastic, ATorqueAboveTheCapRollsAgainstTheConstantLimitingTor
   EXPECT_NEAR(acceleration, expected, 1e-9 * expected);
   // Dissipated (work - stored) against limit (theta - theta_yield): the yield step and the
   // rectangle rule before it differ by at most one step's rotation at the limit over the
-  // total rotation (> 3 rad): 1e-3 (measured below 1e-4).
+  // total rotation (25.6 rad): 1e-3 of limit x theta (measured 2.9e-5).
   const double dissipated = o.work - o.stored;
   const double theta_yield = o.limit / o.stiffness;
+  std::printf("yield: dissipated %.6e J, limit x (theta - theta_y) %.6e J, angle %.3f rad\n",
+              dissipated, o.limit * (o.angle - theta_yield), o.angle);
   EXPECT_NEAR(dissipated, o.limit * (o.angle - theta_yield), 1e-3 * o.limit * o.angle);
   EXPECT_NEAR(o.stored, 0.5 * o.limit * o.limit / o.stiffness, 1e-12 * o.stored);
   (void)angle_mid;
