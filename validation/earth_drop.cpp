@@ -88,6 +88,9 @@ struct Options {
   /// Rolling resistance of the lander-soil pair (pads, struts): 0 by default, the paper's
   /// Table 3 pair has none (without this override the pair would take the mean, mu_r / 2).
   double pad_rolling_friction = 0.0;
+  /// The soil's rolling law: constant_torque (the default; both backends) or elastic_plastic
+  /// (Material::rolling_model, when the build has it: the CPU reference only).
+  std::string rolling_model = "constant_torque";
   bool bonds = true;
   bool absorbing = true;
   // The domain: one bed under the whole lander.
@@ -145,6 +148,23 @@ Material steel_material() {
   m.restitution = 0.1;
   m.friction = 0.3;
   return m;
+}
+
+/// Sets the soil material's rolling law. Material::rolling_model is new (another engineer's
+/// change, session 5): the member is set only where the build has it (a requires-expression on
+/// the dependent type), so this driver builds on either tree; without it only constant_torque.
+template <class M>
+void set_rolling_model(M& material, const std::string& name) {
+  if (name != "constant_torque" && name != "elastic_plastic") {
+    throw InvalidSceneError("--rolling-model " + name + ": constant_torque or elastic_plastic");
+  }
+  if constexpr (requires { material.rolling_model; }) {
+    using Model = decltype(material.rolling_model);
+    material.rolling_model = name == "elastic_plastic" ? Model::elastic_plastic : Model::constant_torque;
+  } else if (name != "constant_torque") {
+    throw InvalidSceneError("--rolling-model elastic_plastic: this build's Material has no rolling_model "
+                            "(only the constant-torque law)");
+  }
 }
 
 lander::LanderFidelity parse_fidelity(const std::string& name) {
@@ -293,6 +313,13 @@ int run(const Options& o) {
   if (o.precision == "mixed" && o.backend != "cuda") {
     throw InvalidSceneError("--precision mixed needs --backend cuda (the CPU reference is double only)");
   }
+  if (o.rolling_model != "constant_torque" && o.rolling_model != "elastic_plastic") {
+    throw InvalidSceneError("--rolling-model " + o.rolling_model + ": constant_torque or elastic_plastic");
+  }
+  if (o.rolling_model != "constant_torque" && o.backend == "cuda") {
+    throw InvalidSceneError("--rolling-model " + o.rolling_model + " needs --backend cpu (the CUDA backend has "
+                            "the constant-torque law only)");
+  }
   if (!(o.rolling_friction >= 0.0 && std::isfinite(o.rolling_friction))) {
     throw InvalidSceneError(fmt::format("--rolling-friction {} must be a finite number >= 0 (0: off)", o.rolling_friction));
   }
@@ -384,6 +411,8 @@ int run(const Options& o) {
   // deposited and cached without it): the soil (0) and the box walls (1, the soil's own material).
   soil.materials[0].rolling_friction = o.rolling_friction;
   soil.materials[1].rolling_friction = o.rolling_friction;
+  set_rolling_model(soil.materials[0], o.rolling_model);
+  set_rolling_model(soil.materials[1], o.rolling_model);
   soil.materials.push_back(steel_material());
   MaterialPairOverride lander_soil;
   lander_soil.material_a = 0;
@@ -578,8 +607,9 @@ int run(const Options& o) {
   text += fmt::format("bond_contact_in_parallel: {}\n", o.bond_contact_in_parallel);
   // The soil as run: bonded or not, its rolling resistance (switched on after the deposition,
   // which always ran without it) and the lander-soil pair's.
-  text += fmt::format("soil: {}\nrolling_friction: {:g}\ndeposition_rolling_friction: 0\npad_rolling_friction: {:g}\n",
-                      o.bonds ? "bonded" : "unbonded", o.rolling_friction, o.pad_rolling_friction);
+  text += fmt::format("soil: {}\nrolling_friction: {:g}\nrolling_model: {}\ndeposition_rolling_friction: 0\n"
+                      "pad_rolling_friction: {:g}\n",
+                      o.bonds ? "bonded" : "unbonded", o.rolling_friction, o.rolling_model, o.pad_rolling_friction);
   text += fmt::format("levelled: {}\n", o.level);
   text += fmt::format("particles: {}\nradius_mm: {:.1f}\nradius_spread: {:.2f}\nsphere_density: {:.0f}\n",
                       levelled_stats.particle_count, 1e3 * o.radius, o.radius_spread, o.sphere_density);
@@ -639,8 +669,8 @@ int run(const Options& o) {
                       last.closure_error, sum.max_closure_error, steps_done, seconds, bed_seconds);
   text += fmt::format("stopped: {}\n", stop_code == 0 ? std::string("no (ran to the end)") : stop_reason);
   std::printf("%s", text.c_str());
-  std::printf("soil: %s, rolling friction %g (pads %g)\n", o.bonds ? "bonded" : "unbonded", o.rolling_friction,
-              o.pad_rolling_friction);
+  std::printf("soil: %s, rolling friction %g (%s; pads %g)\n", o.bonds ? "bonded" : "unbonded", o.rolling_friction,
+              o.rolling_model.c_str(), o.pad_rolling_friction);
   std::printf("summary: %s lander (struts %s): peak single-leg soil force %.1f kN (experiment 80 kN), pad penetration %.1f mm "
               "(max of the mean %.1f mm; experiment 90 mm), COM descent %.1f mm; closure %.1e (ledger %.1e); "
               "%.1f s wall\n",
@@ -681,6 +711,9 @@ int main(int argc, char** argv) {
   app.add_option("--rolling-friction", o.rolling_friction,
                  "soil rolling friction mu_r (constant torque; sphere-sphere and sphere-wall; switched on after the "
                  "deposition; 0: off, the default)");
+  app.add_option("--rolling-model", o.rolling_model,
+                 "the soil's rolling law: constant_torque (default, both backends) or elastic_plastic (CPU "
+                 "reference, where the build has it)");
   app.add_option("--pad-rolling-friction", o.pad_rolling_friction,
                  "rolling friction of the lander-soil pair (default 0: the paper's Table 3 pair has none)");
   app.add_flag("!--rigid-walls", o.absorbing, "rigid box instead of absorbing floor and sides");
