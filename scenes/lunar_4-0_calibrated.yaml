@@ -11,6 +11,10 @@
 # which writes scenes/lunar_4-0_calibrated_mu<value>.yaml with that line substituted and runs it
 # (the script refuses a scene with this tag when MU_R is not given).
 #
+# The law is the constant directional torque (the default; the CUDA backend has only this one).
+# A calibration made with the elastic-plastic rolling spring would add `rolling_model:
+# elastic_plastic` beside the tagged line (CPU reference only; the CUDA backend refuses it).
+#
 # Choices (docs/validation.md, "Session 5"): the bed is the one paper_scene.sh makes, deposited
 # WITHOUT rolling resistance (the constant-torque model has no static rest state, so a deposition
 # with it need not meet the settle criterion); rolling resistance is switched on for the landing, so

@@ -8,6 +8,10 @@
 # value, not the calibration's result); replace it there, or let cuda/scripts/paper_scene.sh write a
 # copy with MU_R=<value> (it substitutes that line). Everything else is lunar_quick.yaml's.
 #
+# The law is the constant directional torque (the default; the CUDA backend has only this one).
+# A calibration made with the elastic-plastic rolling spring would add `rolling_model:
+# elastic_plastic` beside the tagged line (CPU reference only; the CUDA backend refuses it).
+#
 # Choices (docs/validation.md, "Session 5"): the bed is the existing one, deposited WITHOUT rolling
 # resistance (the constant-torque model has no static rest state, so a deposition with it need not
 # meet the settle criterion); rolling resistance is switched on for the landing, so the packing
