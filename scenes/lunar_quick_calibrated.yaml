@@ -9,6 +9,8 @@
 # copy with MU_R=<value> (it substitutes that line). Everything else is lunar_quick.yaml's.
 #
 # The law is the constant directional torque (the default; the CUDA backend has only this one).
+# The calibration (docs/verification/soil_calibration.md) found that no mu_r reaches 47.6 deg: the
+# constant-torque law lowers phi; the elastic-plastic law gives ~34 deg at mu_r = 0.6 (CPU only).
 # A calibration made with the elastic-plastic rolling spring would add `rolling_model:
 # elastic_plastic` beside the tagged line (CPU reference only; the CUDA backend refuses it).
 #
