@@ -182,8 +182,9 @@ void validate_rolling_models(const Scene& scene, const std::vector<bool>& used_b
       if (p.rolling_friction > 0.0 && p.rolling_elastic_plastic) {
         reject(fmt::format(
             "{} (material \"{}\") and particle material \"{}\": rolling_model elastic_plastic "
-            "with rolling_friction {} is implemented for sphere-sphere and sphere-plane contacts only; set the "
-            "pair's rolling_friction to 0 (material_pairs) or use rolling_model constant_torque",
+            "with rolling_friction {} is implemented for sphere-sphere and sphere-plane "
+            "contacts only; set the pair's rolling_friction to 0 (material_pairs; for a lander: "
+            "lander.soil_contact.rolling_friction) or use rolling_model constant_torque",
             wall_key, scene.materials[static_cast<std::size_t>(wall_material)].name,
             scene.materials[m].name, p.rolling_friction));
       }
