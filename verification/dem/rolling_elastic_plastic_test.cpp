@@ -444,6 +444,21 @@ TEST(RollingElasticPlastic, MeshAndCapsuleWallPairsUnderTheElasticPlasticLawAreR
     EXPECT_NE(message.find("meshes[0]"), std::string::npos) << message;
     EXPECT_NE(message.find("elastic_plastic"), std::string::npos) << message;
   }
+  Scene with_capsule = scene;
+  CapsuleChain chain;
+  chain.name = "strut";
+  chain.nodes = {{0.5, 0.5, 0.1}, {0.6, 0.5, 0.1}};
+  chain.segments = {{0, 1}};
+  chain.radii = {0.01};
+  chain.material = 0;
+  with_capsule.capsules.push_back(chain);
+  try {
+    make_cpu_dem_backend(with_capsule, {});
+    ADD_FAILURE() << "no InvalidSceneError";
+  } catch (const InvalidSceneError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("capsules[0]"), std::string::npos) << message;
+  }
   // The same mesh with the pair's rolling friction overridden to 0 runs.
   Scene smooth = with_mesh;
   smooth.materials.push_back(smooth.materials[0]);
