@@ -162,6 +162,9 @@ CoupledSimulation::CoupledSimulation(Scene soil_scene, const mbd::MultibodyDescr
                              soil_step ? soil_scene.time.step : long_step);
   }
   soil_step_vertices_.resize(meshes_.size());
+  for (std::size_t s = 0; s < at_soil_step_.size(); ++s) {
+    if (at_soil_step_[s]) soil_step_structures_.push_back(s);
+  }
   structure_loads_.assign(structures_.size(), BodyLoad{});
   predicted_nodes_.resize(structures_.size());
   predicted_node_velocities_.resize(structures_.size());
@@ -569,6 +572,10 @@ double CoupledSimulation::given_mesh_power(bool rigid_field) const {
 }
 
 void CoupledSimulation::linearise_structure_contacts(std::size_t s) {
+  linearise_structure_contacts(s, pose(structures_[s].description().body));
+}
+
+void CoupledSimulation::linearise_structure_contacts(std::size_t s, const BodyPose& body_pose) {
   // The soil's contacts on structure s's mesh at the last DEM step (the mesh at the trial step's
   // vertices, end_positions_), linearised along the face normal of their triangle: Hertz tangent
   // S_n = 2 E* sqrt(R* delta) and damping gamma_n = 2 sqrt(5/6) |beta| sqrt(S_n m*) with R* and
@@ -605,7 +612,7 @@ void CoupledSimulation::linearise_structure_contacts(std::size_t s) {
       linearisation.push_back(l);
     }
   }
-  st.set_contact_linearisation(pose(st.description().body), linearisation);
+  st.set_contact_linearisation(body_pose, linearisation);
 }
 
 BodyPose CoupledSimulation::substep_pose(const mbd::BodyState& start, int body, int substep) const {
@@ -740,12 +747,14 @@ void CoupledSimulation::long_step() {
       lap(mark, phase_times_.exchange_seconds);
       // The structures at the soil's step finish their DEM step with the soil's forces now
       // (the k = 1 exchange: implicit in the contacts linearised at this DEM step, h = dt).
-      for (std::size_t s = 0; s < ns; ++s) {
-        if (!at_soil_step_[s]) continue;
+      const std::vector<std::size_t>& list = soil_step_structures_;
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+      for (std::size_t n = 0; n < list.size(); ++n) {
+        const std::size_t s = list[n];
         const auto body = static_cast<std::size_t>(structures_[s].description().body);
         std::vector<Vec3> f;
         structure_node_forces(s, f);
-        if (implicit_exchange_) linearise_structure_contacts(s);
+        if (implicit_exchange_) linearise_structure_contacts(s, substep_poses[body]);
         structure_loads_[s] = structures_[s].step(substep_poses[body], end_acceleration[body],
                                                   end_angular_acceleration[body], f);
       }
@@ -830,8 +839,13 @@ void CoupledSimulation::step_structures_at_soil_step_begin(
   for (std::size_t b = 0; b < bodies_.body_count(); ++b) {
     poses[b] = substep_pose(start_states[b], static_cast<int>(b), substep);
   }
-  for (std::size_t s = 0; s < structures_.size(); ++s) {
-    if (!at_soil_step_[s]) continue;
+  // One structure per thread, as the long step's phases (independent states, read-only contacts);
+  // the meshes are handed to the soil afterwards, in order.
+  const std::vector<std::size_t>& list = soil_step_structures_;
+  const int threads = std::max(1, std::min<int>(structure_threads_, static_cast<int>(list.size())));
+#pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
+  for (std::size_t n = 0; n < list.size(); ++n) {
+    const std::size_t s = list[n];
     FlexibleStructure& st = structures_[s];
     const auto body = static_cast<std::size_t>(st.description().body);
     std::vector<Vec3> f;
@@ -853,7 +867,10 @@ void CoupledSimulation::step_structures_at_soil_step_begin(
       x[i] = predicted_nodes_[s][static_cast<std::size_t>(nodes[i])];
       v[i] = predicted_node_velocities_[s][static_cast<std::size_t>(nodes[i])];
     }
-    soil_->set_mesh_motion(first_mesh_ + m, x, v);
+  }
+  for (const std::size_t s : list) {
+    const auto m = static_cast<std::size_t>(structures_[s].description().mesh);
+    soil_->set_mesh_motion(first_mesh_ + m, soil_step_vertices_[m], given_velocities_[m]);
   }
 }
 

@@ -132,10 +132,12 @@ FlexibleRun land(const lander::LanderModel& model, double duration, int threads 
   serial.threads = threads;
   coupling::LanderLanding landing(soil, model, 1, BackendKind::cpu, serial);
   FlexibleRun run;
-  run.steps = static_cast<std::int64_t>(duration / soil.time.step);
+  // Whole long steps (lander.multi_rate_steps DEM steps each), sampled after each.
+  const std::int64_t k = std::max(1, model.description.multi_rate_steps);
+  run.steps = static_cast<std::int64_t>(duration / soil.time.step) / k * k;
   const auto t0 = std::chrono::steady_clock::now();
-  for (std::int64_t n = 0; n < run.steps; ++n) {
-    landing.advance(1);
+  for (std::int64_t n = 0; n < run.steps; n += k) {
+    landing.advance(k);
     run.cabin_vz.push_back(landing.last().cabin_velocity.z);
     run.max_structure_strain =
         std::max(run.max_structure_strain, landing.last().energies.structure_strain);
@@ -198,6 +200,23 @@ TEST(LanderFlexibleLanding, StructureSolvesGiveTheSameBitsOnAnyThreadCount) {
   ASSERT_EQ(one.cabin_vz.size(), three.cabin_vz.size());
   for (std::size_t n = 0; n < one.cabin_vz.size(); ++n) {
     ASSERT_EQ(one.cabin_vz[n], three.cabin_vz[n]) << "step " << n;
+  }
+  EXPECT_EQ(one.max_structure_strain, three.max_structure_strain);
+  EXPECT_EQ(one.max_von_mises, three.max_von_mises);
+  EXPECT_GT(one.max_structure_strain, 0.0);  // the dishes were loaded
+}
+
+TEST(LanderFlexibleLanding, DishesAtTheSoilStepGiveTheSameBitsOnAnyThreadCount) {
+  // At multi_rate_steps > 1 the dishes step at every DEM step inside the long step, one per
+  // thread (CouplingOptions::mesh_structures_at_soil_step): still independent, so 1 and 3
+  // threads must give the same bits.
+  lander::LanderModel model = patch_lander(lander::LanderFidelity::flexible);
+  model.description.multi_rate_steps = 4;
+  const FlexibleRun one = land(model, 0.03, 1);
+  const FlexibleRun three = land(model, 0.03, 3);
+  ASSERT_EQ(one.cabin_vz.size(), three.cabin_vz.size());
+  for (std::size_t n = 0; n < one.cabin_vz.size(); ++n) {
+    ASSERT_EQ(one.cabin_vz[n], three.cabin_vz[n]) << "long step " << n;
   }
   EXPECT_EQ(one.max_structure_strain, three.max_structure_strain);
   EXPECT_EQ(one.max_von_mises, three.max_von_mises);

@@ -223,6 +223,8 @@ class CoupledSimulation {
                           const std::vector<Vec3>& x0, const std::vector<Vec3>& x1,
                           std::vector<Vec3>& positions, std::vector<Vec3>& velocities) const;
   void linearise_structure_contacts(std::size_t s);
+  /// The same with the body's pose given (a structure at the soil's step: its substep pose).
+  void linearise_structure_contacts(std::size_t s, const BodyPose& body_pose);
   /// The body's pose at DEM step `substep` of the long step that started in `start` (the body's
   /// state now being the long step's predicted end): cubic Hermite position and velocity, slerp
   /// orientation, linear angular velocity; the end state itself at substep = k.
@@ -273,6 +275,8 @@ class CoupledSimulation {
   std::vector<int> structure_of_mesh_;  // -1: a rigid mesh
   /// Per structure: steps at the DEM step inside the long step (mesh_structures_at_soil_step).
   std::vector<bool> at_soil_step_;
+  /// The indices of those structures, in order (the parallel loops' lists).
+  std::vector<std::size_t> soil_step_structures_;
   /// Per mesh of such a structure: its vertices where the soil last met them (the trial's).
   std::vector<std::vector<Vec3>> soil_step_vertices_;
   std::vector<BodyLoad> structure_loads_;
