@@ -89,7 +89,7 @@ struct Options {
   /// Table 3 pair has none (without this override the pair would take the mean, mu_r / 2).
   double pad_rolling_friction = 0.0;
   /// The soil's rolling law: constant_torque (the default; both backends) or elastic_plastic
-  /// (Material::rolling_model, when the build has it: the CPU reference only).
+  /// (Material::rolling_model; elastic_plastic on the CPU reference only).
   std::string rolling_model = "constant_torque";
   bool bonds = true;
   bool absorbing = true;
@@ -150,20 +150,14 @@ Material steel_material() {
   return m;
 }
 
-/// Sets the soil material's rolling law. Material::rolling_model is new (another engineer's
-/// change, session 5): the member is set only where the build has it (a requires-expression on
-/// the dependent type), so this driver builds on either tree; without it only constant_torque.
-template <class M>
-void set_rolling_model(M& material, const std::string& name) {
-  if (name != "constant_torque" && name != "elastic_plastic") {
+/// Sets the soil material's rolling law (Material::rolling_model).
+void set_rolling_model(Material& material, const std::string& name) {
+  if (name == "elastic_plastic") {
+    material.rolling_model = RollingModel::elastic_plastic;
+  } else if (name == "constant_torque") {
+    material.rolling_model = RollingModel::constant_torque;
+  } else {
     throw InvalidSceneError("--rolling-model " + name + ": constant_torque or elastic_plastic");
-  }
-  if constexpr (requires { material.rolling_model; }) {
-    using Model = decltype(material.rolling_model);
-    material.rolling_model = name == "elastic_plastic" ? Model::elastic_plastic : Model::constant_torque;
-  } else if (name != "constant_torque") {
-    throw InvalidSceneError("--rolling-model elastic_plastic: this build's Material has no rolling_model "
-                            "(only the constant-torque law)");
   }
 }
 
@@ -709,11 +703,11 @@ int main(int argc, char** argv) {
   app.add_option("--gap-tolerance", o.gap_tolerance, "bond creation gap / mean radius");
   app.add_flag("!--no-bonds", o.bonds, "unbonded soil (needs --rigid-walls)");
   app.add_option("--rolling-friction", o.rolling_friction,
-                 "soil rolling friction mu_r (constant torque; sphere-sphere and sphere-wall; switched on after the "
-                 "deposition; 0: off, the default)");
+                 "soil rolling friction mu_r (sphere-sphere and sphere-wall, under --rolling-model; switched on "
+                 "after the deposition; 0: off, the default)");
   app.add_option("--rolling-model", o.rolling_model,
                  "the soil's rolling law: constant_torque (default, both backends) or elastic_plastic (CPU "
-                 "reference, where the build has it)");
+                 "reference only)");
   app.add_option("--pad-rolling-friction", o.pad_rolling_friction,
                  "rolling friction of the lander-soil pair (default 0: the paper's Table 3 pair has none)");
   app.add_flag("!--rigid-walls", o.absorbing, "rigid box instead of absorbing floor and sides");
