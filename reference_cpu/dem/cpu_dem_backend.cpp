@@ -58,7 +58,10 @@ CpuDemSimulation::CpuDemSimulation(const Scene& input, const BackendOptions& opt
   for (std::size_t k = 0; k < planes_.size(); ++k) plane_anchor_[k] = planes_[k].point;
   plane_point_at_build_.assign(planes_.size(), Vec3{});
   absorbing_plane_.assign(planes_.size(), false);
-  for (int k : scene.absorbing_boundary.planes) absorbing_plane_[static_cast<std::size_t>(k)] = true;
+  // A bad index is refused with its key by the absorbing boundary's set-up below.
+  for (int k : scene.absorbing_boundary.planes) {
+    if (k >= 0 && static_cast<std::size_t>(k) < planes_.size()) absorbing_plane_[static_cast<std::size_t>(k)] = true;
+  }
   plane_forces_.assign(planes_.size(), Vec3{});
   rayleigh_time_step_ = rayleigh_time_step(scene);
   meshes_ = MeshWallSet(scene);
