@@ -61,10 +61,13 @@ CoupledSimulation make_simulation(const Scene& soil, const lander::LanderModel& 
     legs.push_back(all.legs[s]);
   }
   coupling.implicit_exchange = lander.description.structure_implicit_exchange;
-  // Multi-rate: the footpad dishes, which meet the soil, step at the DEM step inside the long
-  // step (at the long step their exchange with the bed's heavy spheres rings up from k = 3:
-  // docs/theory/coupling.md section 7); the cabin skin and the struts keep the long step.
-  coupling.mesh_structures_at_soil_step = true;
+  // Multi-rate: from k = 3 the footpad dishes, which meet the soil, step at the DEM step inside
+  // the long step (at the long step their exchange with the bed's heavy spheres rings up from
+  // k = 3: docs/theory/coupling.md section 7); the cabin skin and the struts keep the long step.
+  // At k = 2 the dishes keep the long step too: stable there, and on the paper scene their
+  // DEM-step solves cost more than the long step saves (H100, 2026-12-13: 71 s against 56 s at
+  // k = 1; docs/landing.md).
+  coupling.mesh_structures_at_soil_step = lander.description.multi_rate_steps > 2;
   return CoupledSimulation(soil, lander.multibody, footpads(lander, material), std::move(in_loop),
                            coupling, kind, options);
 }
