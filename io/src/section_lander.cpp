@@ -195,10 +195,11 @@ void parse_lander(const std::optional<Value>& section, SceneBuilder& builder) {
     d.multi_rate_steps = static_cast<int>(v->as_int(1, 1000));
     // Measured (docs/landing.md, multi-rate; theory/coupling.md section 7): at the flexible level
     // the footpad dishes rang up at k = 4 while they stepped at the long step (before b7ff460
-    // without bound; after it the quick scene's closure still rose past 6e-3 in 0.1 s). Since the
-    // dishes step at the DEM step inside the long step, k = 2, 3, 4 follow single rate on the
-    // quick scene (closure 1.4e-4, 1.5e-4, 5.3e-4 at 0.1 s against 1.4e-4, dish energy as at
-    // k = 1); larger k is not verified on a lander-scale bed.
+    // without bound; after it the quick scene's closure still rose past 6e-3 in 0.1 s). Since
+    // the dishes step at the DEM step inside the long step from k = 3 (LanderLanding), k = 2, 3, 4
+    // follow single rate on the quick scene (closure 3.5e-4 with the long-step dishes at k = 2,
+    // 1.5e-4 and 5.3e-4 at k = 3, 4, against 1.4e-4 at k = 1, at 0.1 s; the paper scene at k = 4
+    // -5.8e-4 against -5.2e-4); larger k is not verified on a lander-scale bed.
     constexpr int verified_flexible_multi_rate = 4;
     if (d.fidelity == lander::LanderFidelity::flexible &&
         d.multi_rate_steps > verified_flexible_multi_rate) {
