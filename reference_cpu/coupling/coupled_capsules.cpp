@@ -10,6 +10,7 @@
 #include "touchdown/coupling/capsule_loads.hpp"
 #include "touchdown/coupling/coupled_simulation.hpp"
 #include "touchdown/errors.hpp"
+#include "hermite_path.hpp"
 
 namespace touchdown::coupling {
 namespace {
@@ -201,10 +202,7 @@ void CoupledSimulation::place_capsules_at(int substep) {
       // angular velocities linear.
       const double s = static_cast<double>(substep) / multi_rate_;
       const double h = dt_ * multi_rate_;
-      const double h00 = (2.0 * s - 3.0) * s * s + 1.0, h10 = ((s - 2.0) * s + 1.0) * s;
-      const double h01 = (3.0 - 2.0 * s) * s * s, h11 = (s - 1.0) * s * s;
-      const double d00 = 6.0 * s * (s - 1.0), d10 = (3.0 * s - 4.0) * s + 1.0;
-      const double d01 = -d00, d11 = (3.0 * s - 2.0) * s;
+      const HermiteWeights hw = hermite_weights(s);
       const CapsuleNodeStates& a = capsule_start_[k];
       const CapsuleNodeStates& b = capsule_end_[k];
       CapsuleNodeStates& g = capsule_given_[k];
@@ -213,10 +211,10 @@ void CoupledSimulation::place_capsules_at(int substep) {
       g.velocities.resize(n);
       g.angular_velocities.resize(n);
       for (std::size_t i = 0; i < n; ++i) {
-        g.positions[i] = h00 * a.positions[i] + (h10 * h) * a.velocities[i] +
-                         h01 * b.positions[i] + (h11 * h) * b.velocities[i];
-        g.velocities[i] = (d00 / h) * a.positions[i] + d10 * a.velocities[i] +
-                          (d01 / h) * b.positions[i] + d11 * b.velocities[i];
+        g.positions[i] = hermite_position(hw, h, a.positions[i], a.velocities[i], b.positions[i],
+                                          b.velocities[i]);
+        g.velocities[i] = hermite_velocity(hw, h, a.positions[i], a.velocities[i], b.positions[i],
+                                           b.velocities[i]);
         g.angular_velocities[i] = (1.0 - s) * a.angular_velocities[i] + s * b.angular_velocities[i];
       }
     }

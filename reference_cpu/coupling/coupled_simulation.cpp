@@ -14,6 +14,7 @@
 
 #include "touchdown/contact/hertz_mindlin.hpp"
 #include "touchdown/errors.hpp"
+#include "hermite_path.hpp"
 
 namespace touchdown::coupling {
 namespace {
@@ -502,12 +503,8 @@ void CoupledSimulation::place_meshes_at(int substep) {
       continue;
     }
     // Cubic Hermite path between the states at the ends of the long step.
-    const double s = static_cast<double>(substep) / multi_rate_;
+    const HermiteWeights w = hermite_weights(static_cast<double>(substep) / multi_rate_);
     const double h = dt_ * multi_rate_;
-    const double h00 = (2.0 * s - 3.0) * s * s + 1.0, h10 = ((s - 2.0) * s + 1.0) * s;
-    const double h01 = (3.0 - 2.0 * s) * s * s, h11 = (s - 1.0) * s * s;
-    const double d00 = 6.0 * s * (s - 1.0), d10 = (3.0 * s - 4.0) * s + 1.0;
-    const double d01 = -d00, d11 = (3.0 * s - 2.0) * s;
     const std::vector<Vec3>& x0 = start_positions_[k];
     const std::vector<Vec3>& v0 = start_velocities_[k];
     const std::vector<Vec3>& x1 = end_positions_[k];
@@ -515,8 +512,8 @@ void CoupledSimulation::place_meshes_at(int substep) {
     positions_.resize(x0.size());
     velocities_.resize(x0.size());
     for (std::size_t i = 0; i < x0.size(); ++i) {
-      positions_[i] = h00 * x0[i] + (h10 * h) * v0[i] + h01 * x1[i] + (h11 * h) * v1[i];
-      velocities_[i] = (d00 / h) * x0[i] + d10 * v0[i] + (d01 / h) * x1[i] + d11 * v1[i];
+      positions_[i] = hermite_position(w, h, x0[i], v0[i], x1[i], v1[i]);
+      velocities_[i] = hermite_velocity(w, h, x0[i], v0[i], x1[i], v1[i]);
     }
     soil_->set_mesh_motion(first_mesh_ + k, positions_, velocities_);
     given_velocities_[k] = velocities_;
@@ -532,18 +529,13 @@ void CoupledSimulation::rigid_elastic_path(int substep, const std::vector<Vec3>&
                                            std::vector<Vec3>& velocities) const {
   const double s = static_cast<double>(substep) / multi_rate_;
   const double h = dt_ * multi_rate_;
-  const double h00 = (2.0 * s - 3.0) * s * s + 1.0, h10 = ((s - 2.0) * s + 1.0) * s;
-  const double h01 = (3.0 - 2.0 * s) * s * s, h11 = (s - 1.0) * s * s;
-  const double d00 = 6.0 * s * (s - 1.0), d10 = (3.0 * s - 4.0) * s + 1.0;
-  const double d01 = -d00, d11 = (3.0 * s - 2.0) * s;
+  const HermiteWeights hw = hermite_weights(s);
   positions.resize(x0.size());
   velocities.resize(x0.size());
   for (std::size_t i = 0; i < x0.size(); ++i) {
     const Vec3 e0 = x0[i] - r0[i], e1 = x1[i] - r1[i];
-    positions[i] = h00 * r0[i] + (h10 * h) * w0[i] + h01 * r1[i] + (h11 * h) * w1[i] +
-                   (1.0 - s) * e0 + s * e1;
-    velocities[i] = (d00 / h) * r0[i] + d10 * w0[i] + (d01 / h) * r1[i] + d11 * w1[i] +
-                    (1.0 / h) * (e1 - e0);
+    positions[i] = hermite_position(hw, h, r0[i], w0[i], r1[i], w1[i]) + (1.0 - s) * e0 + s * e1;
+    velocities[i] = hermite_velocity(hw, h, r0[i], w0[i], r1[i], w1[i]) + (1.0 / h) * (e1 - e0);
   }
 }
 
@@ -620,13 +612,10 @@ BodyPose CoupledSimulation::substep_pose(const mbd::BodyState& start, int body, 
   const mbd::BodyState end = bodies_.body_state(body);
   const double s = static_cast<double>(substep) / multi_rate_;
   const double h = dt_ * multi_rate_;
-  const double h00 = (2.0 * s - 3.0) * s * s + 1.0, h10 = ((s - 2.0) * s + 1.0) * s;
-  const double h01 = (3.0 - 2.0 * s) * s * s, h11 = (s - 1.0) * s * s;
-  const double d00 = 6.0 * s * (s - 1.0), d10 = (3.0 * s - 4.0) * s + 1.0;
-  const double d01 = -d00, d11 = (3.0 * s - 2.0) * s;
+  const HermiteWeights hw = hermite_weights(s);
   BodyPose p;
-  p.position = h00 * start.position + (h10 * h) * start.velocity + h01 * end.position + (h11 * h) * end.velocity;
-  p.velocity = (d00 / h) * start.position + d10 * start.velocity + (d01 / h) * end.position + d11 * end.velocity;
+  p.position = hermite_position(hw, h, start.position, start.velocity, end.position, end.velocity);
+  p.velocity = hermite_velocity(hw, h, start.position, start.velocity, end.position, end.velocity);
   const Eigen::Quaterniond q0 =
       Eigen::Quaterniond(start.orientation.w, start.orientation.x, start.orientation.y, start.orientation.z).normalized();
   const Eigen::Quaterniond q1 =
