@@ -190,20 +190,24 @@ TEST(LanderFlexibleLanding, FlexibleLanderLandsStablyAndItsLedgerCloses) {
   EXPECT_LT(r.summary.max_closure_error, 1e-3);
 }
 
+/// Two runs that must agree bit for bit (the cabin's velocity at every sample, the structures'
+/// largest strain and stress), with the dishes loaded.
+void expect_same_bits(const FlexibleRun& one, const FlexibleRun& other) {
+  ASSERT_EQ(one.cabin_vz.size(), other.cabin_vz.size());
+  for (std::size_t n = 0; n < one.cabin_vz.size(); ++n) {
+    ASSERT_EQ(one.cabin_vz[n], other.cabin_vz[n]) << "sample " << n;
+  }
+  EXPECT_EQ(one.max_structure_strain, other.max_structure_strain);
+  EXPECT_EQ(one.max_von_mises, other.max_von_mises);
+  EXPECT_GT(one.max_structure_strain, 0.0);  // the dishes were loaded
+}
+
 TEST(LanderFlexibleLanding, StructureSolvesGiveTheSameBitsOnAnyThreadCount) {
   // The 13 structures are solved in parallel (one per thread) and the soil's CPU reference is
   // deterministic for any thread count: a landing through the first contacts must not change a
   // bit between 1 and 3 threads.
   const lander::LanderModel model = patch_lander(lander::LanderFidelity::flexible);
-  const FlexibleRun one = land(model, 0.02, 1);
-  const FlexibleRun three = land(model, 0.02, 3);
-  ASSERT_EQ(one.cabin_vz.size(), three.cabin_vz.size());
-  for (std::size_t n = 0; n < one.cabin_vz.size(); ++n) {
-    ASSERT_EQ(one.cabin_vz[n], three.cabin_vz[n]) << "step " << n;
-  }
-  EXPECT_EQ(one.max_structure_strain, three.max_structure_strain);
-  EXPECT_EQ(one.max_von_mises, three.max_von_mises);
-  EXPECT_GT(one.max_structure_strain, 0.0);  // the dishes were loaded
+  expect_same_bits(land(model, 0.02, 1), land(model, 0.02, 3));
 }
 
 TEST(LanderFlexibleLanding, DishesAtTheSoilStepGiveTheSameBitsOnAnyThreadCount) {
@@ -212,15 +216,7 @@ TEST(LanderFlexibleLanding, DishesAtTheSoilStepGiveTheSameBitsOnAnyThreadCount) 
   // threads must give the same bits.
   lander::LanderModel model = patch_lander(lander::LanderFidelity::flexible);
   model.description.multi_rate_steps = 4;
-  const FlexibleRun one = land(model, 0.03, 1);
-  const FlexibleRun three = land(model, 0.03, 3);
-  ASSERT_EQ(one.cabin_vz.size(), three.cabin_vz.size());
-  for (std::size_t n = 0; n < one.cabin_vz.size(); ++n) {
-    ASSERT_EQ(one.cabin_vz[n], three.cabin_vz[n]) << "long step " << n;
-  }
-  EXPECT_EQ(one.max_structure_strain, three.max_structure_strain);
-  EXPECT_EQ(one.max_von_mises, three.max_von_mises);
-  EXPECT_GT(one.max_structure_strain, 0.0);  // the dishes were loaded
+  expect_same_bits(land(model, 0.03, 1), land(model, 0.03, 3));
 }
 
 /// Largest |v_z(flexible) - v_z(buffered)| of the cabin over the run, per step.
