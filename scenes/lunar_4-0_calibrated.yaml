@@ -1,21 +1,18 @@
 # The paper's lunar 4-0 landing (scenes/lunar_4-0.yaml: 1000 kg, 4 m/s, g = 1.63 m/s^2, 1.0 s,
 # buffered lander, the Eq. 6 bed beds/lunar_eq6.h5: 8.395 x 8.395 x 1.772 m, ~188,000 spheres) with
 # the soil calibrated against the TJ-1 simulant (internal friction angle 47.6 deg; Jiang, Li & Sun
-# 2012): the spheres get rolling resistance (constant directional torque, material key
-# rolling_friction) from the triaxial calibration (docs/verification/soil_calibration.md).
+# 2012): the spheres get rolling resistance (the elastic-plastic rolling law, material keys
+# rolling_friction and rolling_model) from the triaxial calibration (docs/verification/soil_calibration.md).
 # docs/validation.md, "Session 5"; docs/landing.md.
 #
-# THE VALUE: the one line tagged CALIBRATED_MU_R below. 0.3 is PROVISIONAL (not the calibration's
-# result); replace it there, or run on the GPU with
-#   MU_R=<value> BUILD=build/dev cuda/scripts/paper_scene.sh scenes/lunar_4-0_calibrated.yaml
-# which writes scenes/lunar_4-0_calibrated_mu<value>.yaml with that line substituted and runs it
-# (the script refuses a scene with this tag when MU_R is not given).
-#
-# The law is the constant directional torque (the default; the CUDA backend has only this one).
-# The calibration (docs/verification/soil_calibration.md) found that no mu_r reaches 47.6 deg: the
-# constant-torque law lowers phi; the elastic-plastic law gives ~34 deg at mu_r = 0.6 (CPU only).
-# A calibration made with the elastic-plastic rolling spring would add `rolling_model:
-# elastic_plastic` beside the tagged line (CPU reference only; the CUDA backend refuses it).
+# THE VALUE: the line tagged CALIBRATED_MU_R below, mu_r = 0.5 with rolling_model elastic_plastic:
+# the triaxial calibration's value (docs/verification/soil_calibration.md sections 6 and 9:
+# phi_peak 33-35 deg at 25 kPa; 47.6 deg is out of reach of spheres with rolling resistance, and
+# the constant-torque law lowers phi, so it is not used). This soil is "TJ-1 as far as spheres
+# go", 13-15 deg short of it. Results: docs/validation.md, "Session 5 results".
+# On the GPU (paper_scene.sh, MU_R substituted in the tagged line) the CUDA backend refuses the
+# elastic-plastic law until it has the per-contact rolling history; run it on the CPU reference
+# (touchdown run ... --backend cpu: about 3e9 particle-steps, hours on a few cores).
 #
 # Choices (docs/validation.md, "Session 5"): the bed is the one paper_scene.sh makes, deposited
 # WITHOUT rolling resistance (the constant-torque model has no static rest state, so a deposition
@@ -33,7 +30,8 @@ materials:
     density: 1370
     restitution: 0.35
     friction: 0.44
-    rolling_friction: 0.3        # CALIBRATED_MU_R (provisional 0.3: replace with the calibrated mu_r)
+    rolling_friction: 0.5        # CALIBRATED_MU_R (docs/verification/soil_calibration.md)
+    rolling_model: elastic_plastic
   steel:                       # Table 3
     youngs_modulus: 2.07e11
     poisson_ratio: 0.3

@@ -1,18 +1,15 @@
 # The quick lunar 4-0 landing (scenes/lunar_quick.yaml: 1000 kg, 4 m/s, g = 1.63 m/s^2, buffered,
 # 0.6 s, the ~43,000-sphere unbonded bed of runs/lunar_quick_bed) with the soil calibrated against
 # the TJ-1 simulant (internal friction angle 47.6 deg; Jiang, Li & Sun 2012): the spheres get rolling
-# resistance (constant directional torque, material key rolling_friction) whose value comes from the
+# resistance (the elastic-plastic rolling law, material keys rolling_friction and rolling_model) whose value comes from the
 # triaxial calibration of docs/verification/soil_calibration.md. docs/validation.md, "Session 5".
 #
-# THE VALUE: the one line tagged CALIBRATED_MU_R below. 0.3 is PROVISIONAL (a typical constant-torque
-# value, not the calibration's result); replace it there, or let cuda/scripts/paper_scene.sh write a
-# copy with MU_R=<value> (it substitutes that line). Everything else is lunar_quick.yaml's.
-#
-# The law is the constant directional torque (the default; the CUDA backend has only this one).
-# The calibration (docs/verification/soil_calibration.md) found that no mu_r reaches 47.6 deg: the
-# constant-torque law lowers phi; the elastic-plastic law gives ~34 deg at mu_r = 0.6 (CPU only).
-# A calibration made with the elastic-plastic rolling spring would add `rolling_model:
-# elastic_plastic` beside the tagged line (CPU reference only; the CUDA backend refuses it).
+# THE VALUE: the line tagged CALIBRATED_MU_R below, mu_r = 0.5 with rolling_model elastic_plastic:
+# the triaxial calibration's value (docs/verification/soil_calibration.md sections 6 and 9:
+# phi_peak 33-35 deg at 25 kPa; 47.6 deg is out of reach of spheres with rolling resistance, and
+# the constant-torque law lowers phi, so it is not used). This soil is "TJ-1 as far as spheres
+# go", 13-15 deg short of it. Results: docs/validation.md, "Session 5 results".
+#   build/release/apps/touchdown run scenes/lunar_quick_calibrated.yaml --out runs/lunar_quick_calibrated   (CPU reference)
 #
 # Choices (docs/validation.md, "Session 5"): the bed is the existing one, deposited WITHOUT rolling
 # resistance (the constant-torque model has no static rest state, so a deposition with it need not
@@ -32,7 +29,8 @@ materials:
     density: 1370
     restitution: 0.35
     friction: 0.44
-    rolling_friction: 0.3        # CALIBRATED_MU_R (provisional 0.3: replace with the calibrated mu_r)
+    rolling_friction: 0.5        # CALIBRATED_MU_R (docs/verification/soil_calibration.md)
+    rolling_model: elastic_plastic
   steel:                       # Table 3; the footpads and the box
     youngs_modulus: 2.07e11
     poisson_ratio: 0.3
