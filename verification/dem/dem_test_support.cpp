@@ -218,4 +218,39 @@ double convergence_order(const std::vector<double>& steps_per_contact,
   return -(nn * sxy - sx * sy) / (nn * sxx - sx * sx);
 }
 
+Scene walled_settling_bed(const Material& material, double time_step) {
+  Scene scene;
+  scene.materials.push_back(material);
+  SplitMix random(12345);
+  const double spacing = 0.0135;
+  for (int k = 0; k < 6; ++k) {
+    for (int j = 0; j < 3; ++j) {
+      for (int i = 0; i < 3; ++i) {
+        const double radius = 0.004 + 0.002 * random.uniform();
+        const Vec3 position{0.0165 + spacing * i + 0.001 * (random.uniform() - 0.5),
+                            0.0165 + spacing * j + 0.001 * (random.uniform() - 0.5),
+                            0.008 + spacing * k};
+        const Vec3 velocity{0.1 * (random.uniform() - 0.5), 0.1 * (random.uniform() - 0.5), 0.0};
+        scene.particles.add(position, radius, 0, velocity);
+      }
+    }
+  }
+  const double side = 0.06;
+  const auto add_plane = [&](const char* name, Vec3 point, Vec3 normal) {
+    Plane p;
+    p.name = name;
+    p.point = point;
+    p.normal = normal;
+    scene.planes.push_back(p);
+  };
+  add_plane("floor", {0, 0, 0}, {0, 0, 1});
+  add_plane("x-", {0, 0, 0}, {1, 0, 0});
+  add_plane("x+", {side, 0, 0}, {-1, 0, 0});
+  add_plane("y-", {0, 0, 0}, {0, 1, 0});
+  add_plane("y+", {0, side, 0}, {0, -1, 0});
+  scene.gravity = {0.0, 0.0, -9.81};
+  scene.time.step = time_step;
+  return scene;
+}
+
 }  // namespace touchdown::verification

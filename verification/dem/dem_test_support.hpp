@@ -54,6 +54,11 @@ Material make_material(double youngs_modulus, double poisson_ratio, double densi
 
 double sphere_mass(double radius, double density);
 
+/// 3 x 3 x 6 spheres of radius 4-6 mm of `material` (material 0), with small random offsets and
+/// horizontal velocities (seed 12345), above a floor inside four walls 0.06 m apart, under 1 g:
+/// the settling bed of the energy-balance cases.
+Scene walled_settling_bed(const Material& material, double time_step);
+
 /// Two equal spheres of `material`, radius R, touching at the origin at t = 0 and approaching
 /// along x with +-v/2 (relative speed v); optional spins and tangential velocities.
 Scene head_on_scene(const Material& material, double radius, double relative_speed,
