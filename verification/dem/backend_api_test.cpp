@@ -85,24 +85,13 @@ TEST(BackendApi, ForcedRebuildsAreCounted) {
   EXPECT_EQ(backend->contact_statistics().neighbour_rebuilds, 100);
 }
 
-class NotTheCpuReference : public Backend {
- public:
-  std::string name() const override { return "other"; }
-  void advance(std::int64_t) override {}
-  double time() const override { return 0.0; }
-  std::int64_t step_count() const override { return 0; }
-  ParticleSnapshot read_particles() const override { return {}; }
-  EnergyReport energies() const override { return {}; }
-  std::vector<Vec3> plane_forces() const override { return {}; }
-  ContactStatistics contact_statistics() const override { return {}; }
-};
 
 TEST(BackendApi, MemoryUsageListsTheArrays) {
   auto backend = make_cpu_dem_backend(stack(), {});
   const MemoryUsage m = cpu_dem_memory_usage(*backend);
   EXPECT_GT(m.total_bytes(), 4u * (15u * sizeof(double)));  // at least the particle state
   EXPECT_GE(m.arrays.size(), 5u);
-  EXPECT_THROW(cpu_dem_memory_usage(NotTheCpuReference{}), std::invalid_argument);
+  EXPECT_THROW(cpu_dem_memory_usage(MinimalBackend{}), std::invalid_argument);
 }
 
 #if TOUCHDOWN_TEST_FACTORY

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "touchdown/backend.hpp"
@@ -28,6 +29,20 @@ class SplitMix {
 
  private:
   std::uint64_t state_;
+};
+
+/// A backend that implements only the interface's pure virtual members (no particles, no
+/// steps): for the interface's defaults and for functions that must refuse another backend.
+class MinimalBackend final : public Backend {
+ public:
+  std::string name() const override { return "minimal"; }
+  void advance(std::int64_t) override {}
+  double time() const override { return 0.0; }
+  std::int64_t step_count() const override { return 0; }
+  ParticleSnapshot read_particles() const override { return {}; }
+  EnergyReport energies() const override { return {}; }
+  std::vector<Vec3> plane_forces() const override { return {}; }
+  ContactStatistics contact_statistics() const override { return {}; }
 };
 
 /// Johnson (1985), Sec. 11.4: elastic Hertz impact at approach speed v.

@@ -186,19 +186,6 @@ TEST(PlaneVelocity, RefusesAMissingPlaneANonFiniteVelocityAndAnAbsorbingPlane) {
   }
 }
 
-/// A backend that implements only the pure virtual members: the interface's default.
-class MinimalBackend final : public Backend {
- public:
-  std::string name() const override { return "minimal"; }
-  void advance(std::int64_t) override {}
-  double time() const override { return 0.0; }
-  std::int64_t step_count() const override { return 0; }
-  ParticleSnapshot read_particles() const override { return {}; }
-  EnergyReport energies() const override { return {}; }
-  std::vector<Vec3> plane_forces() const override { return {}; }
-  ContactStatistics contact_statistics() const override { return {}; }
-};
-
 TEST(PlaneVelocity, ABackendWithoutItSaysSo) {
   // The CUDA backend keeps this default today.
   MinimalBackend backend;
