@@ -170,6 +170,48 @@ struct CapsuleChain {
   std::vector<Vec3> node_angular_velocities;
 };
 
+/// A rotation as a unit quaternion w + x i + y j + z k (the identity by default).
+struct Quaternion {
+  double w = 1.0;
+  double x = 0.0;
+  double y = 0.0;
+  double z = 0.0;
+};
+
+/// The shape of a rigid multi-sphere clump (docs/theory/dem.md, "Clumps"): member spheres, which
+/// may overlap, in the template's own frame. The mass, centre of mass and inertia tensor are
+/// those of the union of the members at the members' material density.
+struct ClumpTemplate {
+  std::string name;
+  std::vector<Vec3> member_offsets;  ///< member centres in the template frame, m
+  std::vector<double> member_radii;  ///< m
+};
+
+/// One rigid clump. Its members are the consecutive particles first_particle,
+/// first_particle + 1, ... (one per template member, in template order, all of one material),
+/// with radius scale * member_radii[k] and centre position + R(orientation) scale *
+/// member_offsets[k]; their velocities and spins follow the rigid motion. Pairs within one clump
+/// never interact. include/touchdown/clump_pose.hpp appends a clump and its members consistently.
+struct Clump {
+  int template_index = 0;
+  std::int64_t first_particle = 0;
+  double scale = 1.0;        ///< lengths of the template times this
+  Vec3 position;             ///< where the template's origin is, m
+  Quaternion orientation;    ///< template frame -> space
+  Vec3 velocity;             ///< of the template's origin, m/s
+  Vec3 angular_velocity;     ///< space frame, rad/s
+};
+
+struct ClumpSet {
+  std::vector<ClumpTemplate> templates;
+  std::vector<Clump> bodies;
+  /// Grid columns across the larger lateral extent of a template for the integration of the
+  /// union's mass properties (docs/theory/dem.md, "Clumps").
+  int integration_columns = 400;
+
+  bool empty() const { return bodies.empty(); }
+};
+
 struct Scene {
   std::vector<Material> materials;
   std::vector<MaterialPairOverride> pair_overrides;
@@ -191,6 +233,8 @@ struct Scene {
   /// Rigid bodies, joints, spring-dampers and honeycomb buffers (none by default; simulated by
   /// touchdown::mbd::MultibodySystem, docs/theory/multibody.md). Its gravity is Scene::gravity.
   mbd::MultibodyDescription multibody;
+  /// Rigid multi-sphere clumps (none by default; the CPU reference runs them, CUDA refuses them).
+  ClumpSet clumps;
 };
 
 }  // namespace touchdown
