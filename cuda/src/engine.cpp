@@ -290,6 +290,7 @@ Engine<Real>::Engine(const Scene& input, const BackendOptions& options, const Cu
   pair_table_ = make_pair_property_table(scene);
   for (const PairProperties& p : pair_table_) {
     if (p.rolling_friction > 0.0) c.rolling_enabled = 1;
+    if (p.rolling_friction > 0.0 && p.rolling_elastic_plastic) c.rolling_history_enabled = 1;
   }
   PairProperties* table = allocate<PairProperties>(pair_table_.size());
   executor_->upload(table, pair_table_.data(), pair_table_.size() * sizeof(PairProperties));
@@ -1348,6 +1349,11 @@ void Engine<Real>::allocate_lists(std::uint32_t capacity) {
     o.history_x = allocate<Real>(slots);
     o.history_y = allocate<Real>(slots);
     o.history_z = allocate<Real>(slots);
+    if (constants_.rolling_history_enabled != 0) {  // elastic-plastic rolling: 3 reals a slot
+      o.rolling_x = allocate<Real>(slots);
+      o.rolling_y = allocate<Real>(slots);
+      o.rolling_z = allocate<Real>(slots);
+    }
   }
   constants_.capacity = capacity;
 }
@@ -1371,6 +1377,11 @@ void Engine<Real>::grow_lists(std::uint32_t capacity) {
     move(o.history_x);
     move(o.history_y);
     move(o.history_z);
+    if (constants_.rolling_history_enabled != 0) {
+      move(o.rolling_x);
+      move(o.rolling_y);
+      move(o.rolling_z);
+    }
   }
   constants_.capacity = capacity;
   executor_->bind(a_);
@@ -1716,7 +1727,11 @@ EnergyReport Engine<Real>::energies() const {
   const double tangential_work = work(kTangentialRateSum, kTangentialRate, initial_rates_[1]);
   e.tangential_damping_work = acc[kTangentialDampingWork];
   e.friction_work = tangential_work - e.tangential_elastic - e.tangential_damping_work;
-  e.rolling_friction_work = work(kRollingRateSum, kRollingRate, initial_rates_[2]);
+  // As in the reference: the elastic-plastic rolling springs' stored energy is elastic, the rest
+  // of what the rolling torques removed (the cap, the stiffness change) is rolling friction.
+  e.rolling_elastic = now[kRollingElastic];
+  e.rolling_friction_work =
+      work(kRollingRateSum, kRollingRate, initial_rates_[2]) - e.rolling_elastic;
   e.work_by_moving_walls = work(kWallPowerSum, kWallPower, initial_rates_[3]);
   e.boundary_damping_work =
       work(kBoundaryDampingRateSum, kBoundaryDampingRate, initial_rates_[4]);

@@ -68,6 +68,12 @@ struct OrderedBuffer {
   Real* history_x = nullptr;  ///< [capacity * n] tangential spring elongation, m
   Real* history_y = nullptr;
   Real* history_z = nullptr;
+  /// [capacity * n] stored elastic-plastic rolling torque on this particle, N m (the reference's
+  /// rolling history seen from this side: the partner's slot holds its negation); null unless
+  /// some pair uses the elastic-plastic rolling law (RunConstants::rolling_history_enabled).
+  Real* rolling_x = nullptr;
+  Real* rolling_y = nullptr;
+  Real* rolling_z = nullptr;
   /// [n] sorted index of the particle of identity i (read by the per-bond kernel).
   std::uint32_t* sorted_of_identity = nullptr;
 };
@@ -365,6 +371,9 @@ struct RunConstants {
   std::int32_t material_count = 0;
   std::int32_t plane_count = 0;
   std::int32_t rolling_enabled = 0;  ///< any pair has rolling friction
+  /// Some pair has rolling friction under the elastic-plastic law: the contact slots carry the
+  /// stored rolling torque (OrderedBuffer::rolling_x/y/z).
+  std::int32_t rolling_history_enabled = 0;
   std::int64_t forced_rebuild_interval = 0;
   std::uint32_t block_count = 0;
   const PairProperties* pair_table = nullptr;  ///< [material_count^2]
@@ -404,7 +413,8 @@ constexpr int kParticleContacts = 9;
 constexpr int kWallContacts = 10;
 constexpr int kMaxOverlapFraction = 11;  ///< reduced by max, not sum
 constexpr int kBoundaryDampingRate = 12;
-constexpr int kInstantTermCount = 13;
+constexpr int kRollingElastic = 13;  ///< |M_r|^2 / (2 k_r) of the elastic-plastic rolling springs
+constexpr int kInstantTermCount = 14;
 
 constexpr bool is_max_term_accumulated(int term) { return term == kMaxFrequencySquared; }
 constexpr bool is_max_term_instant(int term) { return term == kMaxOverlapFraction; }

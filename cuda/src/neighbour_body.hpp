@@ -2,8 +2,9 @@
 // The per-particle work of a neighbour-list rebuild (host and device), and the single-thread
 // control decisions. A rebuild: bounds -> grid -> cell keys -> stable radix sort by cell ->
 // permute particles into sorted order (the periodic re-sort for locality happens at every
-// rebuild) -> cell ranges -> build each row and carry the tangential history of every entry that
-// was already in the particle's old row (matched by the partner's identity) -> flip buffers.
+// rebuild) -> cell ranges -> build each row and carry the tangential (and elastic-plastic rolling)
+// history of every entry that was already in the particle's old row (matched by the partner's
+// identity) -> flip buffers.
 
 #include <cstdint>
 
@@ -279,6 +280,22 @@ TD_HOST_DEVICE TD_INLINE std::uint32_t build_row(const KernelArguments<Real>& a,
     row.history_x[slot] = hx;
     row.history_y[slot] = hy;
     row.history_z[slot] = hz;
+    if (c.rolling_history_enabled != 0) {
+      // The stored rolling torque travels with the same identity (the reference carries its
+      // rolling history beside the tangential one, pairs and planes alike).
+      Real mx = Real(0);
+      Real my = Real(0);
+      Real mz = Real(0);
+      if (old_key == wanted) {
+        const std::size_t old_slot = static_cast<std::size_t>(f) * n + old_k;
+        mx = old_row.rolling_x[old_slot];
+        my = old_row.rolling_y[old_slot];
+        mz = old_row.rolling_z[old_slot];
+      }
+      row.rolling_x[slot] = mx;
+      row.rolling_y[slot] = my;
+      row.rolling_z[slot] = mz;
+    }
   }
   return found;
 }

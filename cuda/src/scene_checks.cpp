@@ -173,6 +173,41 @@ void check_planes(Scene& scene) {
   }
 }
 
+/// The elastic-plastic rolling law keeps a torque per contact, which the sphere-sphere and
+/// sphere-plane slots store (layout.hpp, OrderedBuffer::rolling_x); the mesh and capsule pools
+/// keep none, so a mesh or capsule pair with rolling friction under the law is refused, with the
+/// CPU reference's rule and message.
+void check_rolling_models(const Scene& scene, const std::vector<bool>& used_by_particles) {
+  bool any = false;
+  for (const Material& m : scene.materials) any |= m.rolling_model == RollingModel::elastic_plastic;
+  if (!any) return;
+  const std::vector<PairProperties> table = make_pair_property_table(scene);
+  const std::size_t n = scene.materials.size();
+  const auto check = [&](const std::string& wall_key, int wall_material) {
+    // A bad index is refused where the wall is set up (engine.cpp).
+    if (wall_material < 0 || static_cast<std::size_t>(wall_material) >= n) return;
+    for (std::size_t m = 0; m < n; ++m) {
+      if (!used_by_particles[m]) continue;
+      const PairProperties& p = table[m * n + static_cast<std::size_t>(wall_material)];
+      if (p.rolling_friction > 0.0 && p.rolling_elastic_plastic) {
+        reject(fmt::format(
+            "{} (material \"{}\") and particle material \"{}\": rolling_model elastic_plastic "
+            "with rolling_friction {} is implemented for sphere-sphere and sphere-plane "
+            "contacts only; set the pair's rolling_friction to 0 (material_pairs; for a lander: "
+            "lander.soil_contact.rolling_friction) or use rolling_model constant_torque",
+            wall_key, scene.materials[static_cast<std::size_t>(wall_material)].name,
+            scene.materials[m].name, p.rolling_friction));
+      }
+    }
+  };
+  for (std::size_t k = 0; k < scene.meshes.size(); ++k) {
+    check(fmt::format("meshes[{}]", k), scene.meshes[k].material);
+  }
+  for (std::size_t k = 0; k < scene.capsules.size(); ++k) {
+    check(fmt::format("capsules[{}]", k), scene.capsules[k].material);
+  }
+}
+
 }  // namespace
 
 double effective_skin(const Scene& scene) {
@@ -190,19 +225,7 @@ Scene checked_scene(const Scene& input) {
     check_material(scene.materials[k], k, used[k]);
   }
   check_overrides(scene);
-  // The elastic-plastic rolling law needs a stored torque per contact, which the device contact
-  // slots (layout.hpp) do not have: refuse rather than run the constant-torque law instead.
-  for (std::size_t k = 0; k < scene.materials.size(); ++k) {
-    if (scene.materials[k].rolling_model != RollingModel::elastic_plastic) continue;
-    for (const PairProperties& p : make_pair_property_table(scene)) {
-      if (p.rolling_friction > 0.0 && p.rolling_elastic_plastic) {
-        throw BackendUnavailableError(fmt::format(
-            "materials[{}] (\"{}\"): rolling_model elastic_plastic is not implemented by the CUDA "
-            "backend (constant_torque only); run it on the CPU reference",
-            k, scene.materials[k].name));
-      }
-    }
-  }
+  check_rolling_models(scene, used);
   finite_vector("gravity", scene.gravity);
   positive("time.step", scene.time.step);
   if (scene.neighbours.skin) positive("neighbours.skin", *scene.neighbours.skin);

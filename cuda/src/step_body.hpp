@@ -337,6 +337,22 @@ TD_HOST_DEVICE TD_INLINE bool absorbs(const DeviceAbsorbing& ab, std::int32_t id
   return false;
 }
 
+/// Clears the history of contact slot `slot`: the tangential elongation and, when the slots
+/// carry it, the stored elastic-plastic rolling torque (the reference zeroes both wherever a
+/// contact is open, replaced by a bond or by an absorbing plane).
+template <typename Real>
+TD_HOST_DEVICE TD_INLINE void clear_history(const OrderedBuffer<Real>& list, std::size_t slot,
+                                            bool rolling_history) {
+  list.history_x[slot] = Real(0);
+  list.history_y[slot] = Real(0);
+  list.history_z[slot] = Real(0);
+  if (rolling_history) {
+    list.rolling_x[slot] = Real(0);
+    list.rolling_y[slot] = Real(0);
+    list.rolling_z[slot] = Real(0);
+  }
+}
+
 /// Sums the contact forces on particle k (with gravity) in the reference's order, advancing its
 /// history by `history_dt`. kRecord: also the per-contact energies, counts and plane forces
 /// (each sphere pair counted by its first partner only). kExtras: the scene has bonds, absorbing
@@ -354,6 +370,7 @@ TD_HOST_DEVICE TD_INLINE Gathered<Real> gather_contacts(const KernelArguments<Re
   const RunConstants& c = a.constants;
   const std::uint32_t n = c.particle_count;
   const bool rolling_enabled = c.rolling_enabled != 0;
+  const bool rolling_history = c.rolling_history_enabled != 0;
   const PairPropertiesT<Real>* pair_table = pair_table_of<Real>(c);
   // The particle's scalars in the law's type (identity for double).
   const Real radius_i = static_cast<Real>(me.radius);
@@ -385,6 +402,12 @@ TD_HOST_DEVICE TD_INLINE Gathered<Real> gather_contacts(const KernelArguments<Re
     const std::uint32_t entry = next_entry;
     if (e + 1 < entries) next_entry = list.index[slot + n];
     V xi{list.history_x[slot], list.history_y[slot], list.history_z[slot]};
+    // The stored rolling torque (elastic-plastic law); the law ignores it for other pairs.
+    V rolling_torque_history{};
+    if (rolling_history) {
+      rolling_torque_history = V{list.rolling_x[slot], list.rolling_y[slot], list.rolling_z[slot]};
+    }
+    V* const rolling_slot = rolling_history ? &rolling_torque_history : nullptr;
     if ((entry & kPlaneEntryBit) == 0u) {
       const Double4 pj = s.position_radius[entry];
       const Int2 id_j = list.material_id[entry];
@@ -407,9 +430,7 @@ TD_HOST_DEVICE TD_INLINE Gathered<Real> gather_contacts(const KernelArguments<Re
             bonds.bending_intact[bonds.row_entry[bond_q] & ~kBondAsSecondBit].w != 0.0) {
           // An intact bond carries this pair instead of the Hertz law; its overlap still counts
           // for the blow-up check (the reference's bonded-pair branch).
-          list.history_x[slot] = Real(0);
-          list.history_y[slot] = Real(0);
-          list.history_z[slot] = Real(0);
+          clear_history(list, slot, rolling_history);
           if (first) {
             const double bonded_overlap = me.radius + pj.w - norm(offset_double);
             if (bonded_overlap > 0.0) {
@@ -437,9 +458,7 @@ TD_HOST_DEVICE TD_INLINE Gathered<Real> gather_contacts(const KernelArguments<Re
                                         contact);
       }
       if (!touches) {
-        list.history_x[slot] = Real(0);
-        list.history_y[slot] = Real(0);
-        list.history_z[slot] = Real(0);
+        clear_history(list, slot, rolling_history);
         if (first && squared_norm(offset_double) == 0.0) {
           // Coincident centres have no normal; they are the deepest overlap there is.
           const double smaller = pj.w < me.radius ? pj.w : me.radius;
@@ -452,10 +471,16 @@ TD_HOST_DEVICE TD_INLINE Gathered<Real> gather_contacts(const KernelArguments<Re
         continue;
       }
       const PairPropertiesT<Real>& pair = pair_table[me.material * c.material_count + id_j.x];
-      const ContactResponseT<Real> r = hertz_mindlin(pair, contact.kinematics, xi, history_dt);
+      const ContactResponseT<Real> r =
+          hertz_mindlin(pair, contact.kinematics, xi, history_dt, rolling_slot);
       list.history_x[slot] = xi.x;
       list.history_y[slot] = xi.y;
       list.history_z[slot] = xi.z;
+      if (rolling_history) {
+        list.rolling_x[slot] = rolling_torque_history.x;
+        list.rolling_y[slot] = rolling_torque_history.y;
+        list.rolling_z[slot] = rolling_torque_history.z;
+      }
       const V normal = contact.kinematics.normal;
       const Real damping = r.normal_force - r.normal_spring_force;
       // The reference's gather, term by term (its partner side adds the negated terms).
@@ -485,6 +510,7 @@ TD_HOST_DEVICE TD_INLINE Gathered<Real> gather_contacts(const KernelArguments<Re
         if (kRecord) {
           t.instant[kNormalElastic] += r.normal_elastic_energy;
           t.instant[kTangentialElastic] += r.tangential_elastic_energy;
+          if (rolling_history) t.instant[kRollingElastic] += r.rolling_elastic_energy;
           t.instant[kParticleContacts] += 1.0;
           const double overlap_double = static_cast<double>(overlap);
           if (overlap_double > t.instant[kMaxOverlapFraction] * smaller_double) {
@@ -497,9 +523,7 @@ TD_HOST_DEVICE TD_INLINE Gathered<Real> gather_contacts(const KernelArguments<Re
       const std::int32_t plane_index = static_cast<std::int32_t>(entry & ~kPlaneEntryBit);
       if (kExtras && absorbs(c.absorbing, me.identity, plane_index)) {
         // This plane acts on the particle as its Lysmer boundary (below).
-        list.history_x[slot] = Real(0);
-        list.history_y[slot] = Real(0);
-        list.history_z[slot] = Real(0);
+        clear_history(list, slot, rolling_history);
         continue;
       }
       const DevicePlane plane = c.planes[plane_index];
@@ -515,17 +539,21 @@ TD_HOST_DEVICE TD_INLINE Gathered<Real> gather_contacts(const KernelArguments<Re
                                        plane.normal, plane.velocity, contact);
       }
       if (!touches) {
-        list.history_x[slot] = Real(0);
-        list.history_y[slot] = Real(0);
-        list.history_z[slot] = Real(0);
+        clear_history(list, slot, rolling_history);
         continue;
       }
       const PairPropertiesT<Real>& pair =
           pair_table[me.material * c.material_count + plane.material];
-      const ContactResponseT<Real> r = hertz_mindlin(pair, contact.kinematics, xi, history_dt);
+      const ContactResponseT<Real> r =
+          hertz_mindlin(pair, contact.kinematics, xi, history_dt, rolling_slot);
       list.history_x[slot] = xi.x;
       list.history_y[slot] = xi.y;
       list.history_z[slot] = xi.z;
+      if (rolling_history) {
+        list.rolling_x[slot] = rolling_torque_history.x;
+        list.rolling_y[slot] = rolling_torque_history.y;
+        list.rolling_z[slot] = rolling_torque_history.z;
+      }
       const V normal = contact.kinematics.normal;
       const V d = (-(r.normal_force - r.normal_spring_force)) * normal;
       const V wall_force = (-r.normal_spring_force) * normal + d + r.tangential_force;
@@ -561,6 +589,7 @@ TD_HOST_DEVICE TD_INLINE Gathered<Real> gather_contacts(const KernelArguments<Re
       if (kRecord) {
         t.instant[kNormalElastic] += r.normal_elastic_energy;
         t.instant[kTangentialElastic] += r.tangential_elastic_energy;
+        if (rolling_history) t.instant[kRollingElastic] += r.rolling_elastic_energy;
         t.instant[kWallContacts] += 1.0;
         const double overlap_double = static_cast<double>(overlap);
         if (overlap_double > t.instant[kMaxOverlapFraction] * me.radius) {

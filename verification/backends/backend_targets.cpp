@@ -36,6 +36,7 @@ Material material(double youngs_modulus, const BedOptions& o) {
   m.restitution = o.restitution;
   m.friction = o.friction;
   m.rolling_friction = o.rolling_friction;
+  m.rolling_model = o.rolling_model;
   m.normal_force_model = o.clipped_normal_force ? NormalForceModel::clipped_at_zero
                                                 : NormalForceModel::tension_allowed;
   return m;
@@ -84,7 +85,12 @@ std::unique_ptr<Backend> make_target(const Target& target, const Scene& scene) {
 Scene make_bed(const BedOptions& o) {
   Scene scene;
   scene.materials.push_back(material(5.0e7, o));
-  if (o.two_materials) scene.materials.push_back(material(2.0e8, o));
+  if (o.two_materials) {
+    scene.materials.push_back(material(2.0e8, o));
+    if (o.second_material_constant_torque) {
+      scene.materials.back().rolling_model = RollingModel::constant_torque;
+    }
+  }
   Material wall = material(1.0e8, o);
   wall.name = "wall";
   scene.materials.push_back(wall);

@@ -50,7 +50,13 @@ struct BedOptions {
   double restitution = 0.5;
   double friction = 0.5;
   double rolling_friction = 0.0;
+  /// The rolling law of every material (Material::rolling_model).
+  RollingModel rolling_model = RollingModel::constant_torque;
   bool two_materials = false;  ///< every third sphere of a stiffer material
+  /// With two_materials: the stiffer material keeps the constant-torque law whatever
+  /// rolling_model says (its own pairs then use that law, its pairs with the others the
+  /// elastic-plastic one: a pair uses elastic_plastic when either material selects it).
+  bool second_material_constant_torque = false;
   bool clipped_normal_force = false;
   Vec3 gravity{};
   double lid_speed = 0.0;     ///< > 0: the top wall (z) moves down at this speed
