@@ -86,6 +86,7 @@ CpuDemSimulation::CpuDemSimulation(const Scene& input, const BackendOptions& opt
     inverse_mass_[i] = 1.0 / mass_[i];
     inverse_inertia_[i] = 1.0 / (0.4 * mass_[i] * r * r);  // solid sphere
   }
+  set_up_clumps(scene);  // members: the clump's mass, rigid positions and velocities (clump_motion.cpp)
   bonds_ = BondSet(scene, mass_, images_, threads_);
   absorbing_ = AbsorbingBoundarySet(scene, mass_, pair_table_, bonds_, images_);
   kick_blocks_.resize(block_count());
@@ -112,8 +113,9 @@ CpuDemSimulation::CpuDemSimulation(const Scene& input, const BackendOptions& opt
             : fmt::format("planes[{}] (\"{}\") by {:.4g} of its radius", overlap_.plane,
                           planes_[static_cast<std::size_t>(overlap_.plane)].name, overlap_.ratio);
     throw InvalidSceneError(
-        fmt::format("particles.position[{}] overlaps {} at the start; safety.max_overlap_fraction = {}",
-                    overlap_.particle, other, max_overlap_fraction_));
+        fmt::format("particles.position[{}] overlaps {} at the start; safety.max_overlap_fraction = {}{}{}",
+                    overlap_.particle, other, max_overlap_fraction_, clump_note(overlap_.particle),
+                    clump_note(overlap_.partner)));
   }
 }
 
@@ -144,11 +146,13 @@ void CpuDemSimulation::step_once() {
 double CpuDemSimulation::kick_and_drift(std::int64_t& first_non_finite) {
   const std::size_t n = position_.size();
   const double h = 0.5 * dt_;
+  const std::int32_t* clump_of = clump_of_.empty() ? nullptr : clump_of_.data();
   for_each_block([&](std::int64_t b) {
     KickBlockTotals totals;
     const std::size_t begin = static_cast<std::size_t>(b) * kBlockSize;
     const std::size_t end = std::min(n, begin + kBlockSize);
     for (std::size_t i = begin; i < end; ++i) {
+      if (clump_of != nullptr && clump_of[i] >= 0) continue;  // moved with its clump below
       const Vec3 v = velocity_[i] + (h * inverse_mass_[i]) * force_[i];
       const Vec3 w = angular_velocity_[i] + (h * inverse_inertia_[i]) * torque_[i];
       const Vec3 x = position_[i] + dt_ * v;
@@ -169,6 +173,9 @@ double CpuDemSimulation::kick_and_drift(std::int64_t& first_non_finite) {
   for (const KickBlockTotals& totals : kick_blocks_) {
     max_squared = std::max(max_squared, totals.max_displacement_squared);
     if (first_non_finite < 0) first_non_finite = totals.first_non_finite;
+  }
+  if (!clump_bodies_.empty()) {
+    max_squared = std::max(max_squared, kick_and_drift_clumps(first_non_finite));
   }
   return max_squared;
 }
@@ -247,7 +254,8 @@ void CpuDemSimulation::rebuild() {
     if (rolling_history_enabled_) contributions_[p].tangential_force = pairs_.rolling_history[p];
   }
   previous_row_start_.swap(pairs_.row_start);
-  finder_.build_pairs_in_place(position_, radius_, skin_, images_, build_threads, pairs_);
+  finder_.build_pairs_in_place(position_, radius_, skin_, images_, build_threads, pairs_,
+                               clump_of_.empty() ? nullptr : clump_of_.data());
   if (rolling_history_enabled_) pairs_.rolling_history.assign(pairs_.size(), Vec3{});
   if (previous_row_start_.size() == pairs_.row_start.size()) {
     for_each_block([&](std::int64_t b) {
@@ -463,6 +471,8 @@ struct GatherArrays {
   bool with_rolling_history;  ///< the planes' elastic-plastic rolling history (walls->rolling_history)
   bool with_bonds;
   bool with_absorbing;
+  const std::int32_t* clump_of;  ///< null without clumps
+  MemberLoads* member_loads;     ///< per particle, with clumps
 };
 
 /// Gather and final kick of rows [begin, end); partial sums into `block_totals`, partial plane
@@ -499,7 +509,10 @@ void gather_rows(const GatherArrays a, std::size_t begin, std::size_t end, doubl
       tangential_torque += (radius_i - 0.5 * c.overlap) * cross(c.normal, c.tangential_force);
       if (a.with_rolling) rolling_torque -= a.rolling[p];
     }
-    Vec3 f = a.mass[i] * a.gravity + spring_force + damping_force + tangential_force;
+    // A clump member's gravity acts on its clump, at the centre of mass (clump_motion.cpp).
+    const bool member = a.clump_of != nullptr && a.clump_of[i] >= 0;
+    Vec3 f = (member ? Vec3{} : a.mass[i] * a.gravity) + spring_force + damping_force +
+             tangential_force;
     Vec3 t = tangential_torque + rolling_torque;
     if (a.with_bonds) a.bonds->add_to_particle(i, f, t);  // conservative: not in the dissipation
 
@@ -599,6 +612,11 @@ void gather_rows(const GatherArrays a, std::size_t begin, std::size_t end, doubl
 
     a.force[i] = f;
     a.torque[i] = t;
+    if (member) {
+      // Kicked with its clump; the power terms follow with the rigid velocities.
+      a.member_loads[i] = {f, t, damping_force, tangential_force, tangential_torque, rolling_torque};
+      continue;
+    }
     const Vec3 v = a.velocity[i] + (half_step * a.inverse_mass[i]) * f;
     const Vec3 w = a.angular_velocity[i] + (half_step * a.inverse_inertia[i]) * t;
     a.velocity[i] = v;
@@ -657,6 +675,8 @@ void CpuDemSimulation::gather_and_kick(double history_dt, double half_step) {
   a.with_rolling_history = rolling_history_enabled_;
   a.with_bonds = !bonds_.empty();          // the usual loose bed pays nothing for
   a.with_absorbing = !absorbing_.empty();  // bonds and boundaries it does not have
+  a.clump_of = clump_of_.empty() ? nullptr : clump_of_.data();
+  a.member_loads = member_loads_.data();
   const std::int64_t blocks = static_cast<std::int64_t>(block_count());
   auto run_block = [&](std::int64_t b) {
     const std::size_t begin = static_cast<std::size_t>(b) * kBlockSize;
@@ -671,6 +691,7 @@ void CpuDemSimulation::gather_and_kick(double history_dt, double half_step) {
 #pragma omp parallel for num_threads(threads_) schedule(static)
     for (std::int64_t b = 0; b < blocks; ++b) run_block(b);
   }
+  if (!clump_bodies_.empty()) kick_clumps(half_step);
 
   // Fixed-order reductions over the blocks.
   double normal_elastic = 0.0;
@@ -706,6 +727,12 @@ void CpuDemSimulation::gather_and_kick(double history_dt, double half_step) {
     if (first_non_finite < 0) first_non_finite = gb.first_non_finite;
     max_frequency_squared =
         std::max({max_frequency_squared, pb.max_frequency_squared, gb.max_frequency_squared});
+  }
+  for (const GatherBlockTotals& cb : clump_blocks_) {  // empty without clumps
+    normal_damping_rate += cb.normal_damping_rate;
+    tangential_rate += cb.tangential_rate;
+    rolling_rate += cb.rolling_rate;
+    if (first_non_finite < 0) first_non_finite = cb.first_non_finite;
   }
   for (std::size_t k = 0; k < plane_count; ++k) {
     Vec3 sum;
@@ -840,6 +867,7 @@ void CpuDemSimulation::throw_blow_up(const std::string& what, std::int64_t parti
   d.what = particle >= 0 && partner < 0 && what.rfind("non-finite", 0) == 0
                ? fmt::format("{} of particle {}", what, particle)
                : what;
+  d.what += clump_note(particle) + clump_note(partner);
   d.particle = particle;
   d.partner = partner;
   d.step = step_;
@@ -874,9 +902,18 @@ EnergyReport CpuDemSimulation::energies() const {
   double rotational = 0.0;
   double potential = 0.0;
   for (std::size_t i = 0; i < position_.size(); ++i) {
+    if (!clump_of_.empty() && clump_of_[i] >= 0) continue;  // counted with its clump below
     translational += 0.5 * mass_[i] * squared_norm(velocity_[i]);
     rotational += 0.5 * squared_norm(angular_velocity_[i]) / inverse_inertia_[i];
     potential -= mass_[i] * dot(gravity_, position_[i]);
+  }
+  for (const ClumpBody& c : clump_bodies_) {
+    // Rotational energy with the full tensor: sum_k L_k^2 / (2 I_k) in the principal frame.
+    const Vec3 l = rotation_matrix(c.orientation).transpose_times(c.angular_momentum);
+    translational += 0.5 * c.mass * squared_norm(c.velocity);
+    rotational += 0.5 * (l.x * l.x * c.inverse_moments.x + l.y * l.y * c.inverse_moments.y +
+                         l.z * l.z * c.inverse_moments.z);
+    potential -= c.mass * dot(gravity_, c.position);
   }
   e.translational_kinetic = translational;
   e.rotational_kinetic = rotational;

@@ -25,8 +25,10 @@
 #include "neighbour_list.hpp"
 #include "periodic_images.hpp"
 #include "touchdown/backend.hpp"
+#include "touchdown/clump_pose.hpp"
 #include "touchdown/contact/pair_properties.hpp"
 #include "touchdown/errors.hpp"
+#include "touchdown/reference_cpu/clump_state.hpp"
 #include "touchdown/reference_cpu/cpu_dem_memory.hpp"
 #include "touchdown/scene.hpp"
 
@@ -103,6 +105,38 @@ struct GatherBlockTotals {
   std::int64_t first_non_finite = -1;
 };
 
+/// One rigid clump (docs/theory/dem.md, "Clumps"): its members are the particles
+/// first .. first + count - 1. Angular momentum is kept in the space frame; the orientation is
+/// that of the principal (body) frame.
+struct ClumpBody {
+  std::int32_t first = 0;
+  std::int32_t count = 0;
+  double mass = 0.0;
+  double inverse_mass = 0.0;
+  Vec3 principal_moments;
+  Vec3 inverse_moments;  ///< 1 / principal moments
+  Vec3 position;         ///< centre of mass
+  Quaternion orientation;  ///< body (principal) frame -> space
+  Vec3 velocity;           ///< of the centre of mass
+  Vec3 angular_momentum;   ///< space frame, about the centre of mass
+  Vec3 force;              ///< of the last force evaluation, gravity included
+  Vec3 torque;             ///< about the centre of mass
+  /// For the read-back as Scene::Clump: the template frame relative to the body frame and the
+  /// template's origin relative to the centre of mass, in the template frame (scaled).
+  Quaternion template_in_body;
+  Vec3 centre_in_template;
+};
+
+/// A clump member's loads from the gather, held for the clump's kick and its power terms.
+struct MemberLoads {
+  Vec3 force;              ///< contact forces on the member, N (no gravity: it acts on the clump)
+  Vec3 torque;             ///< about the member's centre
+  Vec3 damping_force;
+  Vec3 tangential_force;
+  Vec3 tangential_torque;
+  Vec3 rolling_torque;
+};
+
 class CpuDemSimulation final : public Backend {
  public:
   CpuDemSimulation(const Scene& scene, const BackendOptions& options);
@@ -135,6 +169,7 @@ class CpuDemSimulation final : public Backend {
   void set_plane_velocity(std::size_t plane, const Vec3& velocity) override;
 
   MemoryUsage memory_usage() const;
+  std::vector<ClumpState> clump_states() const;
   int threads() const { return threads_; }
 
  private:
@@ -154,6 +189,17 @@ class CpuDemSimulation final : public Backend {
   void evaluate_mesh_contacts(double history_dt, bool at_setup);
   /// The same for the capsule (beam) walls.
   void evaluate_capsule_contacts(double history_dt, bool at_setup);
+  /// Clumps: the first kick and the drift of each body (NO_SQUISH rotation), then its members
+  /// placed rigidly; returns the members' largest squared displacement since the last build.
+  double kick_and_drift_clumps(std::int64_t& first_non_finite);
+  /// Clumps: the members' loads summed to each body, its final kick, the members' rigid
+  /// velocities and the power terms of section 9 (into `totals`, block by block).
+  void kick_clumps(double half_step);
+  /// Sets the members' positions, velocities and spins from body c.
+  void place_members(const ClumpBody& body);
+  void set_up_clumps(const Scene& scene);
+  /// " (member m of clumps.bodies[c])" for a member, "" otherwise.
+  std::string clump_note(std::int64_t particle) const;
   void check_blow_up() const;
   [[noreturn]] void throw_blow_up(const std::string& what, std::int64_t particle,
                                   std::int64_t partner) const;
@@ -229,6 +275,15 @@ class CpuDemSimulation final : public Backend {
   CapsuleWallSet capsules_;  ///< capsule (beam) walls (capsule_wall_set.hpp)
   BondSet bonds_;                    ///< parallel bonds (bond_set.hpp, docs/theory/bonds.md)
   AbsorbingBoundarySet absorbing_;   ///< Lysmer boundary particles (absorbing_boundary_set.hpp)
+
+  // Clumps (all empty without them; docs/theory/dem.md "Clumps").
+  std::vector<ClumpBody> clump_bodies_;
+  std::vector<std::int32_t> clump_of_;     ///< per particle: its clump, -1 for a free sphere
+  std::vector<Vec3> member_body_offset_;   ///< per particle: centre in the body frame
+  std::vector<Vec3> member_arm_;           ///< per particle: R b, centre minus the clump's
+  std::vector<MemberLoads> member_loads_;  ///< per particle
+  std::vector<GatherBlockTotals> clump_blocks_;
+  std::vector<KickBlockTotals> clump_kick_blocks_;
 
   // Time and bookkeeping.
   std::int64_t step_ = 0;

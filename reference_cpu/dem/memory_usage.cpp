@@ -38,6 +38,12 @@ MemoryUsage CpuDemSimulation::memory_usage() const {
   add("absorbing boundary particles", absorbing_.memory_bytes());
   add("capsule walls: chains, histories, contributions, contact records",
       capsules_.memory_bytes());
+  if (!clump_bodies_.empty()) {
+    add("clumps: bodies, members' clump, body offset, arm and loads",
+        bytes_of(clump_bodies_) + bytes_of(clump_of_) + bytes_of(member_body_offset_) +
+            bytes_of(member_arm_) + bytes_of(member_loads_) + bytes_of(clump_blocks_) +
+            bytes_of(clump_kick_blocks_));
+  }
   add("block partial sums",
       bytes_of(pair_blocks_) + bytes_of(gather_blocks_) + bytes_of(plane_force_blocks_));
   return m;

@@ -197,7 +197,7 @@ PairList NeighbourFinder::build_pairs(const std::vector<Vec3>& position,
 void NeighbourFinder::build_pairs_in_place(const std::vector<Vec3>& position,
                                            const std::vector<double>& radius, double skin,
                                            const PeriodicImages& images, int threads,
-                                           PairList& list) {
+                                           PairList& list, const std::int32_t* exclusion_group) {
   const std::size_t n = position.size();
   double largest_radius = 0.0;
   for (double r : radius) largest_radius = std::max(largest_radius, r);
@@ -246,6 +246,10 @@ void NeighbourFinder::build_pairs_in_place(const std::vector<Vec3>& position,
                  ++k) {
               const std::int32_t j = cell_particles_[k];
               if (static_cast<std::size_t>(j) <= i) continue;
+              if (exclusion_group != nullptr && exclusion_group[i] >= 0 &&
+                  exclusion_group[j] == exclusion_group[i]) {
+                continue;  // members of one clump never interact
+              }
               // The image implied by the neighbour cell is the minimum image of any partner
               // within the cutoff (3 or more cells per periodic axis, box >= 2 cutoffs).
               Vec3 offset = (position[j] - xi) + shift;

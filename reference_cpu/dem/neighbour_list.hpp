@@ -61,10 +61,11 @@ class NeighbourFinder {
                        const PairList& previous);
 
   /// The same into `list`, reusing its memory (no allocation once the capacity suffices); the
-  /// history is left zero for the caller to carry.
+  /// history is left zero for the caller to carry. With `exclusion_group` (one entry per
+  /// particle), two particles of the same group >= 0 are never a pair (the members of a clump).
   void build_pairs_in_place(const std::vector<Vec3>& position, const std::vector<double>& radius,
                             double skin, const PeriodicImages& images, int threads,
-                            PairList& list);
+                            PairList& list, const std::int32_t* exclusion_group = nullptr);
 
   /// Builds the sphere-plane candidates with a gap below the skin, carrying history by
   /// identity (particle, plane).

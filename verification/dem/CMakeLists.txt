@@ -55,3 +55,6 @@ endif()
 # Backend::set_plane_velocity on the CPU reference: continuity, the energy ledger, errors.
 touchdown_add_test(NAME dem_plane_velocity_test SOURCES plane_velocity_test.cpp
                    LIBS touchdown_dem_test_support)
+# Rigid multi-sphere clumps: mass properties, free rotor, drop, sphere equivalences, exclusions.
+touchdown_add_test(NAME dem_clump_test SOURCES clump_test.cpp
+                   LIBS touchdown_dem_test_support)
