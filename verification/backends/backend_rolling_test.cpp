@@ -22,6 +22,7 @@
 #include "backend_compare.hpp"
 #include "backend_targets.hpp"
 #include "touchdown/cpu_dem_backend.hpp"
+#include "touchdown/cuda_backend.hpp"
 #include "touchdown/errors.hpp"
 
 namespace touchdown::backend_tests {
@@ -239,7 +240,7 @@ TEST_P(ElasticPlasticRolling, InitialAndOneStepMatchReference) {
   EXPECT_GT(reference_->energies().rolling_elastic, 0.0) << "the rolling springs did not load";
 }
 
-TEST_P(ElasticPlasticRolling, SpringsLoadedOverManyRebuildsAndAtTheirCapMatchReference) {
+TEST_P(ElasticPlasticRolling, SpringsLoadedOverManyRebuildsMatchReference) {
   // Uneven chunks (advance boundaries at different steps from the rebuilds; on the device whole
   // graphs, remainder graphs and single steps), compared after each.
   const std::int64_t chunks[] = {90, 160, 250, 300};
@@ -359,6 +360,32 @@ TEST_P(ElasticPlasticRollingCap, SpinningSphereOnTheFloorDeceleratesAtTheCap) {
   // Most of the spin energy went into the cap's plastic work.
   const EnergyReport e = tested->energies();
   EXPECT_GT(e.rolling_friction_work, 0.5 * (0.5 * inertia * w0 * w0 - e.rotational_kinetic));
+}
+
+/// The rolling history costs 3 reals per neighbour slot in each of the two order buffers, and
+/// only where some pair uses the law: the device bytes of a bed with the law minus those of the
+/// same bed under the constant-torque law (same rows, same capacity).
+TEST_P(ElasticPlasticRollingCap, HistoryCostsSixRealsPerSlotOnlyUnderTheLaw) {
+  if (!GetParam().on_device) {
+    GTEST_SKIP() << "the host emulation does not count device bytes (bytes_allocated is 0)";
+  }
+  BedOptions o;
+  o.seed = 77;
+  o.cells[0] = o.cells[1] = o.cells[2] = 5;
+  o.rolling_friction = kRollingFriction;
+  o.rolling_model = RollingModel::constant_torque;
+  auto constant = make_target(GetParam(), make_bed(o));
+  o.rolling_model = RollingModel::elastic_plastic;
+  auto elastic_plastic = make_target(GetParam(), make_bed(o));
+  const auto capacity =
+      static_cast<std::size_t>(cuda_backend_neighbour_capacity(*elastic_plastic));
+  ASSERT_EQ(capacity, static_cast<std::size_t>(cuda_backend_neighbour_capacity(*constant)));
+  const std::size_t real = GetParam().precision == Precision::mixed ? 4 : 8;
+  const std::size_t n = 125;
+  EXPECT_EQ(cuda_backend_device_bytes(*elastic_plastic) - cuda_backend_device_bytes(*constant),
+            2 * 3 * real * capacity * n);
+  std::printf("  capacity %zu slots: %zu B per slot, %zu B per sphere added\n", capacity,
+              2 * 3 * real, 2 * 3 * real * capacity);
 }
 
 INSTANTIATE_TEST_SUITE_P(Targets, ElasticPlasticRollingCap,
