@@ -45,8 +45,7 @@ enum class RollingModel {
   /// Elastic-plastic spring (Ai et al. 2011 type C, LIGGGHTS epsd2 without viscous part): a
   /// stored rolling torque per contact with stiffness 2.25 S_n mu_r^2 R*^2, capped at mu_r R* f_n.
   /// A pair uses it when either of its materials selects it. Sphere-sphere and sphere-plane
-  /// contacts of the CPU reference; mesh and capsule pairs with mu_r > 0 are refused, and so is
-  /// the law by the CUDA backend.
+  /// contacts (CPU reference and CUDA backend); mesh and capsule pairs with mu_r > 0 are refused.
   elastic_plastic,
 };
 
