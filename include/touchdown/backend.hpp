@@ -143,6 +143,10 @@ class Backend {
   /// The parallel bonds of the scene in ascending (i, j) order, with their current state. A
   /// backend without bonds returns none.
   virtual std::vector<BondSnapshot> read_bonds() const { return {}; }
+  /// The rigid clumps of the scene (Scene::clumps.bodies order) in their current pose and motion,
+  /// as Scene::Clump records (template origin, orientation, the origin's velocity, the spin), so
+  /// that a settled state can be written back into a scene. A backend without clumps returns none.
+  virtual std::vector<Clump> read_clumps() const { return {}; }
   /// Changes the translation velocity of plane `plane` (index into Scene::planes), m/s: from the
   /// next step on the plane moves on from its current position at `velocity` (the position stays
   /// continuous; Plane::velocity of the scene is only its initial velocity). For servo-controlled
