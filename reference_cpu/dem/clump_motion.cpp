@@ -122,6 +122,7 @@ void CpuDemSimulation::set_up_clumps(const Scene& scene) {
     }
     place_members(body);
   }
+  scene_clumps_ = set.bodies;
   clump_blocks_.resize((clump_bodies_.size() + kClumpBlockSize - 1) / kClumpBlockSize);
   clump_kick_blocks_.resize(clump_blocks_.size());
 }
@@ -250,6 +251,18 @@ std::vector<ClumpState> CpuDemSimulation::clump_states() const {
     s.position = body.position - centre_arm;
     s.origin_velocity = body.velocity - cross(s.angular_velocity, centre_arm);
     out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<Clump> CpuDemSimulation::read_clumps() const {
+  std::vector<Clump> out = scene_clumps_;
+  const std::vector<ClumpState> now = clump_states();
+  for (std::size_t c = 0; c < out.size(); ++c) {
+    out[c].position = now[c].position;
+    out[c].orientation = now[c].orientation;
+    out[c].velocity = now[c].origin_velocity;
+    out[c].angular_velocity = now[c].angular_velocity;
   }
   return out;
 }

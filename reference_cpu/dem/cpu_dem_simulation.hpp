@@ -163,6 +163,7 @@ class CpuDemSimulation final : public Backend {
     return capsules_.contacts();
   }
   std::vector<BondSnapshot> read_bonds() const override { return bonds_.snapshot(); }
+  std::vector<Clump> read_clumps() const override;
   /// Backend::set_plane_velocity: the plane moves on from its current point at `velocity`; the
   /// ledger's rates at the current step are re-taken with the new velocity, so that the
   /// trapezoid over the next step books the work of the plane as it now moves.
@@ -278,6 +279,7 @@ class CpuDemSimulation final : public Backend {
 
   // Clumps (all empty without them; docs/theory/dem.md "Clumps").
   std::vector<ClumpBody> clump_bodies_;
+  std::vector<Clump> scene_clumps_;        ///< the scene's records (template, members, scale)
   std::vector<std::int32_t> clump_of_;     ///< per particle: its clump, -1 for a free sphere
   std::vector<Vec3> member_body_offset_;   ///< per particle: centre in the body frame
   std::vector<Vec3> member_arm_;           ///< per particle: R b, centre minus the clump's

@@ -592,6 +592,28 @@ TEST(Clump, ResultsAreBitwiseTheSameOnAnyThreadCount) {
   }
 }
 
+TEST(Clump, ReadClumpsGivesAPoseThatRestartsTheSameState) {
+  // Backend::read_clumps() returns Scene::Clump records: with the particles' snapshot they make
+  // a scene that validates (members where the pose puts them, moving rigidly) and starts from
+  // the same clump state.
+  const Scene scene = drop_scene(2.5e-5);
+  BackendOptions options;
+  options.threads = 1;
+  auto backend = make_cpu_dem_backend(scene, options);
+  backend->advance(3000);  // mid-bounce: moving and spinning
+  Scene restart = scene;
+  restart.particles = backend->read_particles().particles;
+  restart.clumps.bodies = backend->read_clumps();
+  auto again = make_cpu_dem_backend(restart, options);
+  const ClumpState a = states(*backend)[0], b = states(*again)[0];
+  // Rounding of the pose's round trip through the template frame (measured ~1e-17 m, 1e-16).
+  EXPECT_LT(norm(a.centre_of_mass - b.centre_of_mass), 1e-15);
+  EXPECT_LT(angle_between(a.body_orientation, b.body_orientation), 1e-13);
+  EXPECT_LT(norm(a.velocity - b.velocity), 1e-13);
+  EXPECT_LT(norm(a.angular_velocity - b.angular_velocity), 1e-12 * norm(a.angular_velocity));
+  EXPECT_GT(norm(a.angular_velocity), 0.1);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Refusals and diagnoses
 
