@@ -10,9 +10,11 @@
 # phi_peak 33-35 deg at 25 kPa; 47.6 deg is out of reach of spheres with rolling resistance, and
 # the constant-torque law lowers phi, so it is not used). This soil is "TJ-1 as far as spheres
 # go", 13-15 deg short of it. Results: docs/validation.md, "Session 5 results".
-# On the GPU (paper_scene.sh, MU_R substituted in the tagged line) the CUDA backend refuses the
-# elastic-plastic law until it has the per-contact rolling history; run it on the CPU reference
-# (touchdown run ... --backend cpu: about 3e9 particle-steps, hours on a few cores).
+# On the GPU: paper_scene.sh (MU_R substituted in the tagged line); the CUDA backend runs the
+# elastic-plastic law with its per-contact rolling history since the session-6 commit baf3bb1
+# (bitwise the CPU reference's in double; the lander-soil and wall pairs have no rolling friction,
+# so no mesh or capsule pair is refused). On the CPU reference: touchdown run ... --backend cpu
+# (about 3e9 particle-steps, hours on a few cores).
 #
 # Choices (docs/validation.md, "Session 5"): the bed is the one paper_scene.sh makes, deposited
 # WITHOUT rolling resistance (the constant-torque model has no static rest state, so a deposition

@@ -129,8 +129,9 @@ MOON="--mass 1000 --speed 4 --gravity 1.63"
 # deposited without rolling resistance (the same bed caches as the bonded rows: the same particle
 # positions) and mu_r is switched on for the landing; rigid floor and sides (the absorbing planes'
 # wave speeds come from the bonds). MU_R has no default: a s5 row stops the script without it.
-# The law is the constant directional torque (the driver's --rolling-model default; the CUDA
-# backend has no other): MU_R must come from a calibration with that law.
+# The law is the constant directional torque (the driver's --rolling-model default): MU_R must
+# come from a calibration with that law. The CUDA backend also runs --rolling-model elastic_plastic
+# (the calibrated soil, mu_r = 0.5; since baf3bb1), which these rows do not pass.
 # Each comment: what the row tests, its estimated H100 wall time, and the PREDICTION written before
 # any run (the reasons in docs/validation.md). Wall times from the measured s4 rows: a row is the
 # bed's GPU deposition (~4 s at 220 k spheres, first row of a bed only) + ~6 s of host set-up and
