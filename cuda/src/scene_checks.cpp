@@ -217,6 +217,12 @@ double effective_skin(const Scene& scene) {
 }
 
 Scene checked_scene(const Scene& input) {
+  if (!input.clumps.bodies.empty()) {
+    throw BackendUnavailableError(fmt::format(
+        "the CUDA backend has no rigid clumps: the scene has {} (clumps.bodies); run it on the "
+        "CPU reference (docs/theory/dem.md, \"Clumps\")",
+        input.clumps.bodies.size()));
+  }
   Scene scene = input;
   check_particles(scene);
   std::vector<bool> used(scene.materials.size(), false);

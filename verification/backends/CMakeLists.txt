@@ -58,3 +58,11 @@ if(TOUCHDOWN_HAVE_CUDA)
   target_link_libraries(backend_mixed_precision_study_gpu PRIVATE
                         touchdown_backend_test_support_device touchdown_warnings)
 endif()
+
+# Scenes with rigid clumps are refused by the CUDA backend with the key named.
+touchdown_add_test(NAME backend_clump_refusal_emulated_test SOURCES backend_clump_refusal_test.cpp
+                   LIBS touchdown_backend_test_support LABELS cpu)
+if(TOUCHDOWN_HAVE_CUDA)
+  touchdown_add_test(NAME backend_clump_refusal_gpu_test SOURCES backend_clump_refusal_test.cpp
+                     LIBS touchdown_backend_test_support_device LABELS gpu)
+endif()
