@@ -89,7 +89,7 @@ struct Options {
   /// Table 3 pair has none (without this override the pair would take the mean, mu_r / 2).
   double pad_rolling_friction = 0.0;
   /// The soil's rolling law: constant_torque (the default; both backends) or elastic_plastic
-  /// (Material::rolling_model; elastic_plastic on the CPU reference only).
+  /// (Material::rolling_model; both backends).
   std::string rolling_model = "constant_torque";
   bool bonds = true;
   bool absorbing = true;
@@ -309,10 +309,6 @@ int run(const Options& o) {
   }
   if (o.rolling_model != "constant_torque" && o.rolling_model != "elastic_plastic") {
     throw InvalidSceneError("--rolling-model " + o.rolling_model + ": constant_torque or elastic_plastic");
-  }
-  if (o.rolling_model != "constant_torque" && o.backend == "cuda") {
-    throw InvalidSceneError("--rolling-model " + o.rolling_model + " needs --backend cpu (the CUDA backend has "
-                            "the constant-torque law only)");
   }
   if (!(o.rolling_friction >= 0.0 && std::isfinite(o.rolling_friction))) {
     throw InvalidSceneError(fmt::format("--rolling-friction {} must be a finite number >= 0 (0: off)", o.rolling_friction));
@@ -706,8 +702,7 @@ int main(int argc, char** argv) {
                  "soil rolling friction mu_r (sphere-sphere and sphere-wall, under --rolling-model; switched on "
                  "after the deposition; 0: off, the default)");
   app.add_option("--rolling-model", o.rolling_model,
-                 "the soil's rolling law: constant_torque (default, both backends) or elastic_plastic (CPU "
-                 "reference only)");
+                 "the soil's rolling law: constant_torque (default) or elastic_plastic (both backends)");
   app.add_option("--pad-rolling-friction", o.pad_rolling_friction,
                  "rolling friction of the lander-soil pair (default 0: the paper's Table 3 pair has none)");
   app.add_flag("!--rigid-walls", o.absorbing, "rigid box instead of absorbing floor and sides");
