@@ -169,14 +169,6 @@ struct CapsuleChain {
   std::vector<Vec3> node_angular_velocities;
 };
 
-/// A rotation as a unit quaternion w + x i + y j + z k (the identity by default).
-struct Quaternion {
-  double w = 1.0;
-  double x = 0.0;
-  double y = 0.0;
-  double z = 0.0;
-};
-
 /// The shape of a rigid multi-sphere clump (docs/theory/dem.md, "Clumps"): member spheres, which
 /// may overlap, in the template's own frame. The mass, centre of mass and inertia tensor are
 /// those of the union of the members at the members' material density.
@@ -196,7 +188,7 @@ struct Clump {
   std::int64_t first_particle = 0;
   double scale = 1.0;        ///< lengths of the template times this
   Vec3 position;             ///< where the template's origin is, m
-  Quaternion orientation;    ///< template frame -> space
+  mbd::Quaternion orientation;  ///< template frame -> space (unit quaternion, mbd's type)
   Vec3 velocity;             ///< of the template's origin, m/s
   Vec3 angular_velocity;     ///< space frame, rad/s
 };
