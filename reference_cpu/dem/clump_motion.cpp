@@ -23,7 +23,7 @@ inline double component_sum(Vec3 v) { return v.x + v.y + v.z; }
 inline double component(const Vec3& v, int k) { return k == 0 ? v.x : (k == 1 ? v.y : v.z); }
 
 /// omega = R diag(1/I) R^T L: the space angular velocity of angular momentum L.
-inline Vec3 angular_velocity_of(const Matrix3& r, const Vec3& inverse_moments, const Vec3& l) {
+inline Vec3 angular_velocity_of(const Matrix33& r, const Vec3& inverse_moments, const Vec3& l) {
   const Vec3 body = r.transpose_times(l);
   return r * Vec3{body.x * inverse_moments.x, body.y * inverse_moments.y, body.z * inverse_moments.z};
 }
@@ -34,7 +34,7 @@ inline Vec3 angular_velocity_of(const Matrix3& r, const Vec3& inverse_moments, c
 /// dt/2, dt/2, dt, dt/2, dt/2 (NO_SQUISH: Miller et al. 2002, J. Chem. Phys. 116:8649; Dullweber,
 /// Leimkuhler & McLachlan 1997, J. Chem. Phys. 107:5840). Second order, time-reversible and
 /// symplectic; L in space is untouched by construction.
-Quaternion free_rotation(Quaternion q, const Vec3& l, const Vec3& inverse_moments, double dt) {
+mbd::Quaternion free_rotation(mbd::Quaternion q, const Vec3& l, const Vec3& inverse_moments, double dt) {
   static const Vec3 axes[3] = {{1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}, {0.0, 0.0, 1.0}};
   const auto rotate = [&](int k, double tau) {
     const Vec3 body = rotation_matrix(q).transpose_times(l);
@@ -94,8 +94,8 @@ void CpuDemSimulation::set_up_clumps(const Scene& scene) {
     body.principal_moments = moment_scale * mp.principal_moments;
     body.inverse_moments = {1.0 / body.principal_moments.x, 1.0 / body.principal_moments.y,
                             1.0 / body.principal_moments.z};
-    const Matrix3 template_to_space = rotation_matrix(in.orientation);
-    const Quaternion principal = quaternion_from_matrix(mp.principal_axes);
+    const Matrix33 template_to_space = rotation_matrix(in.orientation);
+    const mbd::Quaternion principal = quaternion_from_matrix(mp.principal_axes);
     body.orientation = normalised(in.orientation * principal);
     body.template_in_body = conjugate(principal);
     body.centre_in_template = s * mp.centre;
@@ -103,7 +103,7 @@ void CpuDemSimulation::set_up_clumps(const Scene& scene) {
     body.position = in.position + centre_arm;
     body.velocity = in.velocity + cross(in.angular_velocity, centre_arm);
     // L = R diag(I) R^T W with R the body frame.
-    const Matrix3 r = rotation_matrix(body.orientation);
+    const Matrix33 r = rotation_matrix(body.orientation);
     const Vec3 w_body = r.transpose_times(in.angular_velocity);
     body.angular_momentum =
         r * Vec3{body.principal_moments.x * w_body.x, body.principal_moments.y * w_body.y,
@@ -128,7 +128,7 @@ void CpuDemSimulation::set_up_clumps(const Scene& scene) {
 }
 
 void CpuDemSimulation::place_members(const ClumpBody& body) {
-  const Matrix3 r = rotation_matrix(body.orientation);
+  const Matrix33 r = rotation_matrix(body.orientation);
   const Vec3 w = angular_velocity_of(r, body.inverse_moments, body.angular_momentum);
   for (std::int32_t k = 0; k < body.count; ++k) {
     const auto i = static_cast<std::size_t>(body.first + k);
@@ -199,7 +199,7 @@ void CpuDemSimulation::kick_clumps(double half_step) {
       body.torque = t;
       body.velocity += (half_step * body.inverse_mass) * f;
       body.angular_momentum += half_step * t;
-      const Matrix3 r = rotation_matrix(body.orientation);
+      const Matrix33 r = rotation_matrix(body.orientation);
       const Vec3 w = angular_velocity_of(r, body.inverse_moments, body.angular_momentum);
       for (std::int32_t k = 0; k < body.count; ++k) {
         const auto i = static_cast<std::size_t>(body.first + k);
@@ -241,7 +241,7 @@ std::vector<ClumpState> CpuDemSimulation::clump_states() const {
     s.centre_of_mass = body.position;
     s.body_orientation = body.orientation;
     s.velocity = body.velocity;
-    const Matrix3 r = rotation_matrix(body.orientation);
+    const Matrix33 r = rotation_matrix(body.orientation);
     s.angular_velocity = angular_velocity_of(r, body.inverse_moments, body.angular_momentum);
     s.angular_momentum = body.angular_momentum;
     s.force = body.force;

@@ -116,14 +116,14 @@ struct ClumpBody {
   Vec3 principal_moments;
   Vec3 inverse_moments;  ///< 1 / principal moments
   Vec3 position;         ///< centre of mass
-  Quaternion orientation;  ///< body (principal) frame -> space
+  mbd::Quaternion orientation;  ///< body (principal) frame -> space
   Vec3 velocity;           ///< of the centre of mass
   Vec3 angular_momentum;   ///< space frame, about the centre of mass
   Vec3 force;              ///< of the last force evaluation, gravity included
   Vec3 torque;             ///< about the centre of mass
   /// For the read-back as Scene::Clump: the template frame relative to the body frame and the
   /// template's origin relative to the centre of mass, in the template frame (scaled).
-  Quaternion template_in_body;
+  mbd::Quaternion template_in_body;
   Vec3 centre_in_template;
 };
 

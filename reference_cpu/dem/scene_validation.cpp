@@ -249,7 +249,7 @@ void validate_clumps(Scene& scene) {
     require_finite(key + ".position", body.position);
     require_finite(key + ".velocity", body.velocity);
     require_finite(key + ".angular_velocity", body.angular_velocity);
-    const Quaternion q = body.orientation;
+    const mbd::Quaternion q = body.orientation;
     const double q_norm = quaternion_norm(q);
     if (!std::isfinite(q_norm) || !(q_norm > 0.0)) {
       reject(fmt::format("{}.orientation = ({}, {}, {}, {}) must be a finite, non-zero quaternion",
@@ -262,7 +262,7 @@ void validate_clumps(Scene& scene) {
                          "0 ... {}",
                          key, body.first_particle, members, body.template_index, n - 1));
     }
-    const Matrix3 r = rotation_matrix(body.orientation);
+    const Matrix33 r = rotation_matrix(body.orientation);
     double reach = 0.0;
     for (std::size_t k = 0; k < shape.member_offsets.size(); ++k) {
       reach = std::max(reach, body.scale * norm(shape.member_offsets[k]));

@@ -56,8 +56,8 @@ double total_energy_closure(const EnergyReport& e, const EnergyReport& e0) {
 }
 
 /// Rotation angle between two unit quaternions (the orientation error), robust for small angles.
-double angle_between(const Quaternion& a, const Quaternion& b) {
-  const Quaternion d = conjugate(a) * b;
+double angle_between(const mbd::Quaternion& a, const mbd::Quaternion& b) {
+  const mbd::Quaternion d = conjugate(a) * b;
   const double v = std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z);
   return 2.0 * std::atan2(v, std::fabs(d.w));
 }
@@ -151,7 +151,7 @@ TEST(ClumpMassProperties, NonOverlappingMembersAreExact) {
 
 /// Euler's equations in the body frame with the quaternion kinematics, classical RK4.
 struct RotorState {
-  Quaternion q;
+  mbd::Quaternion q;
   Vec3 w;  ///< body frame
 };
 
@@ -160,7 +160,7 @@ RotorState rotor_rate(const RotorState& s, const Vec3& moments) {
   d.w = {(moments.y - moments.z) * s.w.y * s.w.z / moments.x,
          (moments.z - moments.x) * s.w.z * s.w.x / moments.y,
          (moments.x - moments.y) * s.w.x * s.w.y / moments.z};
-  const Quaternion dq = s.q * Quaternion{0.0, s.w.x, s.w.y, s.w.z};
+  const mbd::Quaternion dq = s.q * mbd::Quaternion{0.0, s.w.x, s.w.y, s.w.z};
   d.q = {0.5 * dq.w, 0.5 * dq.x, 0.5 * dq.y, 0.5 * dq.z};
   return d;
 }

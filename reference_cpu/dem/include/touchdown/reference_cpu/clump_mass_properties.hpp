@@ -16,7 +16,7 @@ struct ClumpMassProperties {
   Vec3 principal_moments;      ///< ascending, m^5 (unit density)
   /// Columns: the principal axes in the template frame (a proper rotation, det = +1), in the
   /// order of principal_moments: template vector = principal_axes * body vector.
-  Matrix3 principal_axes;
+  Matrix33 principal_axes;
   /// Largest |offset_k - centre| + r_k: the radius of the sphere about the centre that holds the
   /// clump, m.
   double bounding_radius = 0.0;

@@ -14,7 +14,7 @@ struct ClumpState {
   double mass = 0.0;            ///< kg (the union's volume times the density)
   Vec3 principal_moments;       ///< kg m^2, ascending
   Vec3 centre_of_mass;          ///< m
-  Quaternion body_orientation;  ///< principal (body) frame -> space
+  mbd::Quaternion body_orientation;  ///< principal (body) frame -> space
   Vec3 velocity;                ///< of the centre of mass, m/s
   Vec3 angular_velocity;        ///< space frame, rad/s
   Vec3 angular_momentum;        ///< about the centre of mass, space frame, kg m^2/s
@@ -23,7 +23,7 @@ struct ClumpState {
   /// The pose and motion as Scene::Clump gives them: the template's origin, its frame and the
   /// origin's velocity (a settled bed's clumps can be written back into a scene with these).
   Vec3 position;
-  Quaternion orientation;
+  mbd::Quaternion orientation;
   Vec3 origin_velocity;
 };
 
