@@ -5,9 +5,19 @@
 ///
 ///   touchdown_triaxial --count 2000 --rolling 0 0.1 0.3 --confining 25e3 100e3 --seeds 1 2
 ///   touchdown_triaxial --count 500 --friction 0 --rolling 0 --curves   # frictionless spheres
+///   touchdown_triaxial --count 1000 --rolling-model elastic_plastic --rolling 0.5
+///       --bond-tensile 0 4e3 8e3 --confining 5e3 12.5e3 25e3 --envelope   # (one line) c, phi
+///
+/// With --bond-tensile, each listed tensile strength (0: no bonds) is one soil, its shear
+/// strength --bond-shear-ratio times it (Table 1's 1.2 / 0.3 MPa: 0.25). With --envelope, each
+/// soil's (mu_r, bond, seed) runs over the confining stresses are fitted with a Mohr-Coulomb
+/// line through their peak-deviator states (mohr_coulomb_fit.hpp). A run that stops (an overlap
+/// guard, no consolidation) prints its reason and the sweep goes on; the exit code is then 1.
 
+#include <cmath>
 #include <cstdio>
 #include <exception>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -15,6 +25,7 @@
 #include <fmt/core.h>
 
 #include "touchdown/errors.hpp"
+#include "touchdown/regolith/mohr_coulomb_fit.hpp"
 #include "touchdown/regolith/triaxial_test.hpp"
 
 int main(int argc, char** argv) {
@@ -63,7 +74,33 @@ int main(int argc, char** argv) {
   app.add_flag("--curves", curves, "print each run's records");
   app.add_flag("--deposit-without-rolling", spec.deposit_without_rolling,
                "deposit at rolling friction 0, then switch it on (as the landing beds)");
+  std::vector<double> bond_tensile{0.0};
+  double bond_shear_ratio = 0.25;
+  double bond_modulus = 0.0;
+  double bond_poisson_ratio = -2.0;
+  bool bond_before = false;
+  bool envelope = false;
+  app.add_option("--bond-tensile", bond_tensile,
+                 "bond tensile strengths, Pa (0: unbonded); parallel bonds after consolidation");
+  app.add_option("--bond-shear-ratio", bond_shear_ratio, "bond shear / tensile strength (Table 1: 0.25)");
+  app.add_option("--bond-gap-tolerance", spec.bonding.settings.creation_gap_tolerance,
+                 "bond creation gap / mean radius (earth drop: 0.02)");
+  app.add_option("--bond-radius-multiplier", spec.bonding.settings.radius_multiplier,
+                 "bond disk radius / mean radius (paper: 1)");
+  app.add_option("--bond-modulus", bond_modulus, "bond Young's modulus, Pa (0: the soil's E)");
+  app.add_option("--bond-poisson-ratio", bond_poisson_ratio, "bond Poisson ratio (< -1: the soil's nu)");
+  app.add_flag("--bond-contact-in-parallel", spec.bonding.settings.contact_in_parallel,
+               "keep the Hertz-Mindlin contact beside the bond (bonds.contact_in_parallel)");
+  app.add_flag("--bond-before-consolidation", bond_before,
+               "bond the struck-off sample, then consolidate (default: bond after consolidation)");
+  app.add_option("--bond-step-fraction", spec.bonding.time_step_fraction,
+                 "time step / Rayleigh step of the bonded stages");
+  app.add_flag("--envelope", envelope, "fit c and phi over the confining stresses of each soil");
   CLI11_PARSE(app, argc, argv);
+  if (bond_modulus > 0.0) spec.bonding.settings.youngs_modulus = bond_modulus;
+  if (bond_poisson_ratio >= -1.0) spec.bonding.settings.poisson_ratio = bond_poisson_ratio;
+  spec.bonding.stage = bond_before ? regolith::TriaxialBondStage::before_consolidation
+                                   : regolith::TriaxialBondStage::after_consolidation;
   spec.soil.rolling_model = rolling_model == "elastic_plastic" ? RollingModel::elastic_plastic
                                                                : RollingModel::constant_torque;
   fmt::print("rolling model: {}\n", rolling_model);
@@ -71,41 +108,78 @@ int main(int argc, char** argv) {
   spec.deposition_gravity = {0.0, 0.0, -gravity};
   spec.options.threads = threads;
 
-  fmt::print("| mu | mu_r | sigma_3 (kPa) | seed | spheres | n0 | Z0 | phi_peak (deg) | at strain "
-             "| phi_cs (deg) | cs spread (deg) | rate (1/s) | I | hold drift | hold KE/(s3 V) "
+  fmt::print("| mu | mu_r | bond tensile / shear (kPa) | sigma_3 (kPa) | seed | spheres | n0 | Z0 "
+             "| bonds per sphere | phi_peak (deg) | at strain | phi_cs (deg) | cs spread (deg) "
+             "| q_peak = s1 - s3 (kPa) | s3 there (kPa) | at strain | bonds broken by then / at end "
+             "| breakage work (J) | contact energy removed at bonding / created at breaks (J) | rate (1/s) | I | hold drift | hold KE/(s3 V) "
              "| hold rms v (m/s) | hold rms w r (m/s) | rolling work (J) | sliding work (J) | ledger closure | steps "
              "| wall (s) |\n");
-  fmt::print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  fmt::print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
+  bool any_failed = false;
+  struct Envelope {
+    double rolling, tensile;
+    std::uint64_t seed;
+    std::vector<regolith::FailureState> states;
+    std::vector<double> confinings;
+  };
+  std::vector<Envelope> envelopes;
   try {
-    for (double confining : confinings) {
-      for (double rolling : rollings) {
+    for (double rolling : rollings) {
+      for (double tensile : bond_tensile) {
         for (std::uint64_t seed : seeds) {
-          spec.confining_stress = confining;
-          spec.soil.rolling_friction = rolling;
-          spec.seed = seed;
-          const regolith::TriaxialResult r = regolith::triaxial_test(spec);
-          fmt::print("| {} | {} | {:.0f} | {} | {} | {:.3f} | {:.2f} | {:.1f} | {:.3f} | {:.1f} | {:.1f} "
-                     "| {:.3g} | {:.2g} | {:+.2e} | {:.1e} | {:.1e} | {:.1e} | {:.4g} | {:.4g} | {:.1e} | {} | {:.0f} |\n",
-                     spec.soil.friction, rolling, confining / 1e3, seed, r.sample_particles,
-                     r.initial_porosity, r.initial_coordination, r.peak_friction_angle_degrees,
-                     r.peak_axial_strain, r.critical_friction_angle_degrees,
-                     r.critical_friction_angle_spread_degrees, r.axial_strain_rate,
-                     r.inertial_number,
-                     (r.hold_stress_end - r.hold_stress_start) / spec.confining_stress,
-                     r.hold_kinetic_ratio, r.hold_rms_speed, r.hold_rms_surface_speed,
-                     r.rolling_work, r.friction_work, r.ledger_closure, r.steps,
-                     r.wall_seconds);
-          if (curves) {
-            fmt::print("  axial strain | volumetric strain | sigma_1 (kPa) | sigma_3 (kPa) | "
-                       "porosity | phi (deg)\n");
-            for (const regolith::TriaxialRecord& c : r.records) {
-              fmt::print("  {:.4f} | {:+.4f} | {:.2f} | {:.2f} | {:.4f} | {:.2f}\n", c.axial_strain,
-                         c.volumetric_strain, c.sigma_1 / 1e3, c.sigma_3 / 1e3, c.porosity,
-                         c.friction_angle_degrees);
+          Envelope env{rolling, tensile, seed, {}, {}};
+          for (double confining : confinings) {
+            spec.confining_stress = confining;
+            spec.soil.rolling_friction = rolling;
+            spec.seed = seed;
+            spec.bonding.enabled = tensile > 0.0;
+            spec.bonding.settings.tensile_strength = tensile;
+            spec.bonding.settings.shear_strength = bond_shear_ratio * tensile;
+            const std::string bond_label =
+                tensile > 0.0 ? fmt::format("{:.4g} / {:.4g}", tensile / 1e3, bond_shear_ratio * tensile / 1e3)
+                              : std::string("none");
+            regolith::TriaxialResult r;
+            try {
+              r = regolith::triaxial_test(spec);
+            } catch (const InvalidSceneError&) {
+              throw;
+            } catch (const std::exception& e) {
+              any_failed = true;
+              fmt::print("| {} | {} | {} | {:.1f} | {} | stopped: {} |\n", spec.soil.friction, rolling,
+                         bond_label, confining / 1e3, seed, e.what());
+              std::fflush(stdout);
+              continue;
             }
+            const regolith::TriaxialRecord& q = r.peak_deviator;
+            fmt::print("| {} | {} | {} | {:.1f} | {} | {} | {:.3f} | {:.2f} | {:.2f} | {:.1f} | {:.3f} | {:.1f} | {:.1f} "
+                       "| {:.3f} | {:.3f} | {:.3f} | {} / {} | {:.4g} | {:.4g} / {:.4g} "
+                       "| {:.3g} | {:.2g} | {:+.2e} | {:.1e} | {:.1e} | {:.1e} | {:.4g} | {:.4g} | {:.1e} | {} | {:.0f} |\n",
+                       spec.soil.friction, rolling, bond_label, confining / 1e3, seed, r.sample_particles,
+                       r.initial_porosity, r.initial_coordination, r.bonds_per_sphere,
+                       r.peak_friction_angle_degrees, r.peak_axial_strain, r.critical_friction_angle_degrees,
+                       r.critical_friction_angle_spread_degrees, (q.sigma_1 - q.sigma_3) / 1e3,
+                       q.sigma_3 / 1e3, q.axial_strain, r.bonds_broken_at_peak, r.bonds_broken,
+                       r.bond_breakage_work, r.bonding_contact_energy_removed,
+                       r.bond_break_contact_energy, r.axial_strain_rate, r.inertial_number,
+                       (r.hold_stress_end - r.hold_stress_start) / spec.confining_stress,
+                       r.hold_kinetic_ratio, r.hold_rms_speed, r.hold_rms_surface_speed,
+                       r.rolling_work, r.friction_work, r.ledger_closure, r.steps,
+                       r.wall_seconds);
+            env.states.push_back({q.sigma_1, q.sigma_3});
+            env.confinings.push_back(confining);
+            if (curves) {
+              fmt::print("  axial strain | volumetric strain | sigma_1 (kPa) | sigma_3 (kPa) | "
+                         "porosity | phi (deg)\n");
+              for (const regolith::TriaxialRecord& c : r.records) {
+                fmt::print("  {:.4f} | {:+.4f} | {:.2f} | {:.2f} | {:.4f} | {:.2f}\n", c.axial_strain,
+                           c.volumetric_strain, c.sigma_1 / 1e3, c.sigma_3 / 1e3, c.porosity,
+                           c.friction_angle_degrees);
+              }
+            }
+            std::fflush(stdout);
           }
-          std::fflush(stdout);
+          envelopes.push_back(env);
         }
       }
     }
@@ -113,5 +187,29 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "touchdown_triaxial: %s\n", e.what());
     return 1;
   }
-  return 0;
+  if (envelope) {
+    fmt::print("\nMohr-Coulomb envelopes (least squares of t = (s1 - s3)/2 on s = (s1 + s3)/2 at the "
+               "peak deviator; errors one standard error, n - 2 degrees of freedom)\n");
+    fmt::print("| mu_r | bond tensile (kPa) | seed | sigma_3 (kPa) | c (kPa) | +- | phi (deg) | +- "
+               "| residual rms (kPa) |\n|---|---|---|---|---|---|---|---|---|\n");
+    for (const Envelope& env : envelopes) {
+      std::string pressures;
+      for (double c : env.confinings) pressures += fmt::format("{}{:.4g}", pressures.empty() ? "" : ", ", c / 1e3);
+      if (env.states.size() < 2) {
+        fmt::print("| {} | {:.4g} | {} | {} | fewer than two runs went through |\n", env.rolling,
+                   env.tensile / 1e3, env.seed, pressures);
+        continue;
+      }
+      try {
+        const regolith::MohrCoulombFit f = regolith::fit_mohr_coulomb(env.states);
+        fmt::print("| {} | {:.4g} | {} | {} | {:.3f} | {:.3f} | {:.2f} | {:.2f} | {:.3f} |\n", env.rolling,
+                   env.tensile / 1e3, env.seed, pressures, f.cohesion / 1e3, f.cohesion_error / 1e3,
+                   f.friction_angle_degrees, f.friction_angle_error_degrees, f.residual_rms / 1e3);
+      } catch (const std::exception& e) {
+        fmt::print("| {} | {:.4g} | {} | {} | fit failed: {} |\n", env.rolling, env.tensile / 1e3,
+                   env.seed, pressures, e.what());
+      }
+    }
+  }
+  return any_failed ? 1 : 0;
 }

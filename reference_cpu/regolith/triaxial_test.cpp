@@ -13,6 +13,8 @@
 
 #include "touchdown/contact/pair_properties.hpp"
 #include "touchdown/errors.hpp"
+#include "touchdown/regolith/bond_creation.hpp"
+#include "touchdown/stable_time_step.hpp"
 
 namespace touchdown::regolith {
 namespace {
@@ -65,7 +67,52 @@ void validate(const TriaxialSpec& s) {
   require_in("soil.density", s.soil.density, 0.0, 1e6);
   require_in("soil.friction", s.soil.friction, 0.0, 1e3, false);
   require_in("soil.rolling_friction", s.soil.rolling_friction, 0.0, 1e3, false);
+  if (s.bonding.enabled) {
+    const ParallelBondSettings& b = s.bonding.settings;
+    const auto strength = [](const char* key, double value) {
+      if (!(value > 0.0) || std::isnan(value)) {
+        reject(fmt::format("{} = {} must be > 0 (+infinity: unbreakable)", key, value));
+      }
+    };
+    strength("bonding.settings.tensile_strength", b.tensile_strength);
+    strength("bonding.settings.shear_strength", b.shear_strength);
+    require_in("bonding.settings.radius_multiplier", b.radius_multiplier, 0.0, 10.0);
+    require_in("bonding.settings.creation_gap_tolerance", b.creation_gap_tolerance, 0.0, 1.0, false);
+    if (b.youngs_modulus) require_in("bonding.settings.youngs_modulus", *b.youngs_modulus, 0.0, 1e13);
+    if (b.poisson_ratio) require_in("bonding.settings.poisson_ratio", *b.poisson_ratio, -1.0, 0.5);
+    if (b.normal_stiffness_per_area) {
+      require_in("bonding.settings.normal_stiffness_per_area", *b.normal_stiffness_per_area, 0.0, 1e20);
+    }
+    if (b.shear_stiffness_per_area) {
+      require_in("bonding.settings.shear_stiffness_per_area", *b.shear_stiffness_per_area, 0.0, 1e20);
+    }
+    require_in("bonding.time_step_fraction", s.bonding.time_step_fraction, 0.0, 0.5);
+  }
 }
+
+/// The energy books over the stages of the test, each closed on its own backend (the bonding
+/// after consolidation starts a new one): residual (E + D - W) - (E0 + D0 - W0) and the sums.
+struct Books {
+  double residual = 0.0;
+  double dissipated = 0.0;
+  double friction_work = 0.0;
+  double rolling_work = 0.0;
+  double bond_breakage_work = 0.0;
+  std::int64_t broken_bonds = 0;
+
+  double break_contact_energy = 0.0;
+
+  void add(const EnergyReport& start, const EnergyReport& end, double break_energy) {
+    break_contact_energy += break_energy;
+    residual += (end.mechanical() + end.dissipated() - end.work_by_moving_walls) -
+                (start.mechanical() + start.dissipated() - start.work_by_moving_walls);
+    dissipated += end.dissipated() - start.dissipated();
+    friction_work += end.friction_work - start.friction_work;
+    rolling_work += end.rolling_friction_work - start.rolling_friction_work;
+    bond_breakage_work += end.bond_breakage_work - start.bond_breakage_work;
+    broken_bonds += end.broken_bonds - start.broken_bonds;
+  }
+};
 
 Plane make_plane(const char* name, Vec3 point, Vec3 normal) {
   Plane p;
@@ -110,6 +157,14 @@ class Sample {
         box_(box),
         dt_(scene.time.step),
         wall_modulus_(wall_modulus) {
+    // A bond that replaces its pair's contact and breaks at an overlap hands the pair back to the
+    // Hertz law at that overlap: the contact's elastic energy (8/15) E* sqrt(R*) delta^(5/2)
+    // enters the books with no work done for it. Tracked so that the ledger can be closed.
+    if (!scene.bonds.list.empty() && !scene.bonds.settings.contact_in_parallel) {
+      intact_.assign(scene.bonds.list.size(), 1);
+      soil_modulus_ =
+          make_pair_properties(scene.materials[0], scene.materials[0], nullptr).effective_youngs_modulus;
+    }
     update_stiffness();
     read_stresses();
   }
@@ -137,6 +192,7 @@ class Sample {
       }
     }
     backend_->advance(1);
+    if (!intact_.empty()) book_breaks();
     for (int k = 0; k < kPlanes; ++k) {
       box_.coordinate[static_cast<std::size_t>(k)] += dt_ * box_.speed[static_cast<std::size_t>(k)];
     }
@@ -145,6 +201,9 @@ class Sample {
 
   const std::array<double, kPlanes>& stress() const { return stress_; }
   const Box& box() const { return box_; }
+  double time_step() const { return dt_; }
+  /// Hertz energy of the pairs whose bonds broke at an overlap, at the step they broke, J.
+  double break_contact_energy() const { return break_contact_energy_; }
   Backend& backend() { return *backend_; }
 
  private:
@@ -172,7 +231,31 @@ class Sample {
     }
   }
 
+  void book_breaks() {
+    const std::int64_t broken = backend_->energies().broken_bonds;
+    if (broken == broken_) return;
+    broken_ = broken;
+    const std::vector<BondSnapshot> bonds = backend_->read_bonds();
+    const ParticleSnapshot s = backend_->read_particles();
+    for (std::size_t k = 0; k < bonds.size(); ++k) {
+      if (!intact_[k] || bonds[k].intact) continue;
+      intact_[k] = 0;
+      const auto i = static_cast<std::size_t>(bonds[k].particle_i);
+      const auto j = static_cast<std::size_t>(bonds[k].particle_j);
+      const double ri = s.particles.radius[i], rj = s.particles.radius[j];
+      const double overlap = ri + rj - norm(s.particles.position[j] - s.particles.position[i]);
+      if (overlap > 0.0) {
+        break_contact_energy_ += (8.0 / 15.0) * soil_modulus_ * std::sqrt(ri * rj / (ri + rj)) *
+                                 std::pow(overlap, 2.5);
+      }
+    }
+  }
+
   std::unique_ptr<Backend> backend_;
+  std::vector<char> intact_;  ///< per bond, while breaks are booked
+  std::int64_t broken_ = 0;
+  double soil_modulus_ = 0.0;
+  double break_contact_energy_ = 0.0;
   Box box_;
   double dt_;
   double wall_modulus_;
@@ -255,6 +338,21 @@ TriaxialResult triaxial_test(const TriaxialSpec& spec) {
   const double wall_modulus =
       make_pair_properties(scene.materials[0], scene.materials[1], nullptr).effective_youngs_modulus;
 
+  // Bonds (spec.bonding): the stable step of the bonded stages, and the bonds themselves now
+  // when they are made before the consolidation.
+  const bool bonded = spec.bonding.enabled;
+  const bool bond_first = bonded && spec.bonding.stage == TriaxialBondStage::before_consolidation;
+  const double bonded_step =
+      std::min(scene.time.step, spec.bonding.time_step_fraction * rayleigh_time_step(scene));
+  const auto bond_scene = [&](Scene& s) {
+    s.bonds = bond_bed(s.particles, spec.bonding.settings);
+    s.time.step = bonded_step;
+    out.bonds_created = static_cast<std::int64_t>(s.bonds.list.size());
+    out.bonds_per_sphere = 2.0 * static_cast<double>(out.bonds_created) /
+                           static_cast<double>(s.particles.size());
+  };
+  if (bond_first) bond_scene(scene);
+
   // Rates: the quasi-static axial rate, the servo's cap, the consolidation window.
   const double sigma_3 = spec.confining_stress;
   const double rate = spec.axial_strain_rate > 0.0
@@ -264,60 +362,64 @@ TriaxialResult triaxial_test(const TriaxialSpec& spec) {
   out.inertial_number = rate * d_mean * std::sqrt(spec.soil.density / sigma_3);
   const double speed_cap = spec.servo_speed_factor * rate * side;
   out.servo_speed_cap = speed_cap;
-  const double dt = scene.time.step;
-  const auto record_steps =
-      std::max<std::int64_t>(100, std::llround(spec.record_strain / rate / dt));
+  const auto steps_per_record = [&](double step) {
+    return std::max<std::int64_t>(100, std::llround(spec.record_strain / rate / step));
+  };
   out.scene = scene;
 
-  Sample sample(scene, box, spec, wall_modulus);
-  const EnergyReport ledger_0 = sample.backend().energies();
+  auto sample = std::make_unique<Sample>(scene, box, spec, wall_modulus);
+  EnergyReport ledger_0 = sample->backend().energies();
+  Books books;
+  std::int64_t earlier_steps = 0;  // steps of a backend that was replaced
   const std::array<bool, kPlanes> all_servoed{true, true, true, true, true, true};
   const std::array<bool, kPlanes> lateral_servoed{true, true, true, true, false, false};
   const std::array<double, kPlanes> at_rest{};
 
-  // Consolidation to sigma_3 on all six planes.
-  int converged_windows = 0;
-  while (converged_windows < 2) {
-    if (sample.backend().time() > spec.max_consolidation_time) {
-      const auto& s = sample.stress();
-      throw Error(fmt::format("triaxial_test: not consolidated to {:.4g} Pa within {:.4g} s "
-                              "(max_consolidation_time); plane stresses {:.4g} {:.4g} {:.4g} "
-                              "{:.4g} {:.4g} {:.4g} Pa",
-                              sigma_3, spec.max_consolidation_time, s[0], s[1], s[2], s[3], s[4],
-                              s[5]));
+  // Consolidation to sigma_3 on all six planes, then the hold: the planes stand still; does the
+  // sample stay at rest?
+  const auto consolidate_and_hold = [&](Sample& sample_now) {
+    const double dt = sample_now.time_step();
+    const std::int64_t record_steps = steps_per_record(dt);
+    const double time_0 = sample_now.backend().time();
+    int converged_windows = 0;
+    while (converged_windows < 2) {
+      if (sample_now.backend().time() - time_0 > spec.max_consolidation_time) {
+        const auto& st = sample_now.stress();
+        throw Error(fmt::format("triaxial_test: not consolidated to {:.4g} Pa within {:.4g} s "
+                                "(max_consolidation_time); plane stresses {:.4g} {:.4g} {:.4g} "
+                                "{:.4g} {:.4g} {:.4g} Pa",
+                                sigma_3, spec.max_consolidation_time, st[0], st[1], st[2], st[3],
+                                st[4], st[5]));
+      }
+      std::array<double, kPlanes> sum{};
+      for (std::int64_t n = 0; n < record_steps; ++n) {
+        sample_now.step(all_servoed, at_rest, sigma_3, spec.servo_gain, speed_cap);
+        for (int k = 0; k < kPlanes; ++k) sum[static_cast<std::size_t>(k)] += sample_now.stress()[static_cast<std::size_t>(k)];
+      }
+      bool within = true;
+      for (int k = 0; k < kPlanes; ++k) {
+        const double m = sum[static_cast<std::size_t>(k)] / static_cast<double>(record_steps);
+        within = within && std::fabs(m - sigma_3) <= spec.consolidation_tolerance * sigma_3;
+      }
+      converged_windows = within ? converged_windows + 1 : 0;
     }
-    std::array<double, kPlanes> sum{};
-    for (std::int64_t n = 0; n < record_steps; ++n) {
-      sample.step(all_servoed, at_rest, sigma_3, spec.servo_gain, speed_cap);
-      for (int k = 0; k < kPlanes; ++k) sum[static_cast<std::size_t>(k)] += sample.stress()[static_cast<std::size_t>(k)];
-    }
-    bool within = true;
-    for (int k = 0; k < kPlanes; ++k) {
-      const double m = sum[static_cast<std::size_t>(k)] / static_cast<double>(record_steps);
-      within = within && std::fabs(m - sigma_3) <= spec.consolidation_tolerance * sigma_3;
-    }
-    converged_windows = within ? converged_windows + 1 : 0;
-  }
-  out.consolidation_time = sample.backend().time();
+    out.consolidation_time += sample_now.backend().time() - time_0;
 
-  // Hold: the planes stand still; does the sample stay at rest?
-  const auto hold_steps = static_cast<std::int64_t>(std::llround(spec.hold_time / dt));
-  const std::int64_t hold_window = std::max<std::int64_t>(1, std::min(record_steps, hold_steps / 5));
-  double hold_start = 0.0, hold_end = 0.0;
-  for (std::int64_t n = 0; n < hold_steps; ++n) {
-    sample.step({}, at_rest, sigma_3, spec.servo_gain, speed_cap);
-    const double m = mean(sample.stress(), 0, kPlanes);
-    if (n < hold_window) hold_start += m / static_cast<double>(hold_window);
-    if (n >= hold_steps - hold_window) hold_end += m / static_cast<double>(hold_window);
-  }
-  const EnergyReport held = sample.backend().energies();
-  out.hold_stress_start = hold_start;
-  out.hold_stress_end = hold_end;
-  out.hold_kinetic_ratio = (held.translational_kinetic + held.rotational_kinetic) /
-                           (sigma_3 * sample.box().volume());
-
-  {
-    const ParticleSnapshot held_state = sample.backend().read_particles();
+    const auto hold_steps = static_cast<std::int64_t>(std::llround(spec.hold_time / dt));
+    const std::int64_t hold_window = std::max<std::int64_t>(1, std::min(record_steps, hold_steps / 5));
+    double hold_start = 0.0, hold_end = 0.0;
+    for (std::int64_t n = 0; n < hold_steps; ++n) {
+      sample_now.step({}, at_rest, sigma_3, spec.servo_gain, speed_cap);
+      const double m = mean(sample_now.stress(), 0, kPlanes);
+      if (n < hold_window) hold_start += m / static_cast<double>(hold_window);
+      if (n >= hold_steps - hold_window) hold_end += m / static_cast<double>(hold_window);
+    }
+    const EnergyReport held = sample_now.backend().energies();
+    out.hold_stress_start = hold_start;
+    out.hold_stress_end = hold_end;
+    out.hold_kinetic_ratio = (held.translational_kinetic + held.rotational_kinetic) /
+                             (sigma_3 * sample_now.box().volume());
+    const ParticleSnapshot held_state = sample_now.backend().read_particles();
     double v2 = 0.0, w2 = 0.0;
     const std::size_t n = held_state.particles.size();
     for (std::size_t i = 0; i < n; ++i) {
@@ -327,30 +429,61 @@ TriaxialResult triaxial_test(const TriaxialSpec& spec) {
     }
     out.hold_rms_speed = std::sqrt(v2 / static_cast<double>(n));
     out.hold_rms_surface_speed = std::sqrt(w2 / static_cast<double>(n));
+  };
+  consolidate_and_hold(*sample);
+
+  // Bonding after consolidation: the held sample (planes at rest) goes on in a new backend with
+  // its positions, velocities and planes, every pair within the creation gap bonded unstressed;
+  // it is consolidated to sigma_3 again (the bonds take over the contacts' load) and held.
+  if (bonded && !bond_first) {
+    const EnergyReport end_1 = sample->backend().energies();
+    books.add(ledger_0, end_1, sample->break_contact_energy());
+    earlier_steps += sample->backend().step_count();
+    Scene next = scene;
+    next.particles = sample->backend().read_particles().particles;
+    const Box& b = sample->box();
+    for (int k = 0; k < kPlanes; ++k) {
+      Plane& plane = next.planes[static_cast<std::size_t>(k)];
+      plane.point = axis_vector(Box::axis(k), b.coordinate[static_cast<std::size_t>(k)]);
+      plane.velocity = {};
+    }
+    bond_scene(next);
+    Box held_box = b;
+    held_box.speed.fill(0.0);
+    sample = std::make_unique<Sample>(next, held_box, spec, wall_modulus);
+    ledger_0 = sample->backend().energies();
+    out.bonding_contact_energy_removed = end_1.mechanical() - ledger_0.mechanical();
+    out.scene = next;
+    consolidate_and_hold(*sample);
   }
+  const double dt = sample->time_step();
+  out.time_step = dt;
+  const std::int64_t record_steps = steps_per_record(dt);
 
   // The initial state of the shear stage.
-  const double height_0 = sample.box().length(2);
-  const double volume_0 = sample.box().volume();
+  const double height_0 = sample->box().length(2);
+  const double volume_0 = sample->box().volume();
   out.initial_height = height_0;
   out.initial_porosity = 1.0 - solid_volume / volume_0;
   out.initial_coordination = 2.0 *
-                             static_cast<double>(sample.backend().contact_statistics().particle_contacts) /
+                             static_cast<double>(sample->backend().contact_statistics().particle_contacts) /
                              static_cast<double>(out.sample_particles);
+  const std::int64_t broken_0 = sample->backend().energies().broken_bonds;
 
   // Shearing: the lid at constant speed, the lateral planes servo-held at sigma_3.
   std::array<double, kPlanes> axial_speed{};
   axial_speed[5] = -rate * height_0;
   double axial_strain = 0.0;
+  double peak_deviator = -std::numeric_limits<double>::infinity();
   while (axial_strain < spec.final_axial_strain) {
     double sum_1 = 0.0, sum_3 = 0.0;
     for (std::int64_t n = 0; n < record_steps; ++n) {
-      sample.step(lateral_servoed, axial_speed, sigma_3, spec.servo_gain, speed_cap);
-      sum_1 += mean(sample.stress(), 4, 2);
-      sum_3 += mean(sample.stress(), 0, 4);
+      sample->step(lateral_servoed, axial_speed, sigma_3, spec.servo_gain, speed_cap);
+      sum_1 += mean(sample->stress(), 4, 2);
+      sum_3 += mean(sample->stress(), 0, 4);
     }
     TriaxialRecord r;
-    const Box& b = sample.box();
+    const Box& b = sample->box();
     axial_strain = (height_0 - b.length(2)) / height_0;
     r.axial_strain = axial_strain;
     r.volumetric_strain = (volume_0 - b.volume()) / volume_0;
@@ -359,7 +492,13 @@ TriaxialResult triaxial_test(const TriaxialSpec& spec) {
     r.porosity = 1.0 - solid_volume / b.volume();
     r.friction_angle_degrees = std::asin((r.sigma_1 - r.sigma_3) / (r.sigma_1 + r.sigma_3)) * kDegrees;
     out.records.push_back(r);
+    if (r.sigma_1 - r.sigma_3 > peak_deviator) {
+      peak_deviator = r.sigma_1 - r.sigma_3;
+      out.peak_deviator = r;
+      if (bonded) out.bonds_broken_at_peak = sample->backend().energies().broken_bonds - broken_0;
+    }
   }
+  if (bonded && bond_first) out.bonds_broken_at_peak += broken_0;  // those of the consolidation
 
   // Peak and critical state.
   double ratio_sum = 0.0, angle_sum = 0.0, angle_sq = 0.0, count = 0.0;
@@ -385,18 +524,21 @@ TriaxialResult triaxial_test(const TriaxialSpec& spec) {
     out.critical_friction_angle_spread_degrees = std::numeric_limits<double>::quiet_NaN();
   }
 
-  out.final_state = sample.backend().read_particles();
-  out.final_plane_stress.assign(sample.stress().begin(), sample.stress().end());
-  out.final_plane_speed.assign(sample.box().speed.begin(), sample.box().speed.end());
-  out.final_lower = sample.box().lower();
-  out.final_upper = sample.box().upper();
-  out.steps = sample.backend().step_count();
-  const EnergyReport ledger = sample.backend().energies();
-  out.friction_work = ledger.friction_work;
-  out.rolling_work = ledger.rolling_friction_work;
-  out.ledger_closure = (ledger.mechanical() + ledger.dissipated() - ledger.work_by_moving_walls -
-                        (ledger_0.mechanical() + ledger_0.dissipated() - ledger_0.work_by_moving_walls)) /
-                       ledger.dissipated();
+  out.final_state = sample->backend().read_particles();
+  out.final_plane_stress.assign(sample->stress().begin(), sample->stress().end());
+  out.final_plane_speed.assign(sample->box().speed.begin(), sample->box().speed.end());
+  out.final_lower = sample->box().lower();
+  out.final_upper = sample->box().upper();
+  out.steps = earlier_steps + sample->backend().step_count();
+  const EnergyReport ledger = sample->backend().energies();
+  books.add(ledger_0, ledger, sample->break_contact_energy());
+  out.friction_work = books.friction_work;
+  out.rolling_work = books.rolling_work;
+  out.bonds_broken = books.broken_bonds;
+  out.bond_breakage_work = books.bond_breakage_work;
+  out.bond_elastic_end = ledger.bond_elastic;
+  out.bond_break_contact_energy = books.break_contact_energy;
+  out.ledger_closure = (books.residual - books.break_contact_energy) / books.dissipated;
   out.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;

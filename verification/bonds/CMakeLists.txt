@@ -50,3 +50,10 @@ if(TARGET touchdown_regolith)
   touchdown_add_test(NAME bonds_regolith_triaxial_test SOURCES regolith_triaxial_test.cpp
                      LIBS touchdown_regolith fmt::fmt)
 endif()
+# Bonded triaxial samples and the Mohr-Coulomb envelope fit (soil_calibration.md, "Bonded samples").
+if(TARGET touchdown_regolith)
+  touchdown_add_test(NAME bonds_regolith_bonded_triaxial_test SOURCES regolith_bonded_triaxial_test.cpp
+                     LIBS touchdown_regolith fmt::fmt)
+  touchdown_add_test(NAME bonds_mohr_coulomb_fit_test SOURCES mohr_coulomb_fit_test.cpp
+                     LIBS touchdown_regolith fmt::fmt)
+endif()

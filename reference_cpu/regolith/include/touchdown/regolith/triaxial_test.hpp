@@ -24,10 +24,41 @@
 #include <vector>
 
 #include "touchdown/backend.hpp"
+#include "touchdown/bonds.hpp"
 #include "touchdown/regolith/bed_generator.hpp"
 #include "touchdown/scene.hpp"
 
 namespace touchdown::regolith {
+
+/// Parallel bonds in the sample (docs/verification/soil_calibration.md, "Bonded samples"): the
+/// landing beds' bond model and rule (bond_bed(): every pair whose gap is within
+/// settings.creation_gap_tolerance of the mean radius, bonded unstressed at rest).
+enum class TriaxialBondStage {
+  /// Bond the sample consolidated and held at sigma_3 (default): the bonds start unstressed in
+  /// the state that is sheared, as a landing bed's start unstressed in the state the pad loads.
+  after_consolidation,
+  /// Bond the struck-off sample in the closed box, then consolidate it (the bonds take the
+  /// consolidation's compression); for comparison.
+  before_consolidation,
+};
+
+struct TriaxialBonding {
+  bool enabled = false;
+  /// Strengths (tensile_strength, shear_strength: > 0, +infinity unbreakable), stiffness
+  /// (youngs_modulus / poisson_ratio / *_stiffness_per_area; unset: the soil's E and nu, the
+  /// drop's default), radius_multiplier, creation_gap_tolerance (the drop: 0.02) and
+  /// contact_in_parallel (the drop's default: off, the bond replaces the contact).
+  ParallelBondSettings settings = [] {
+    ParallelBondSettings b;
+    b.creation_gap_tolerance = 0.02;  // touchdown_earth_drop's --gap-tolerance default
+    return b;
+  }();
+  TriaxialBondStage stage = TriaxialBondStage::after_consolidation;
+  /// Time step of the bonded stages as a fraction of the Rayleigh step. A bonded pair's critical
+  /// step is ~0.42 of it and a sphere with Z bonds ~sqrt(Z / 2) times less (docs/theory/
+  /// bonds.md): ~0.25 at Z = 6, so 0.1 keeps a factor 2.5.
+  double time_step_fraction = 0.1;
+};
 
 struct TriaxialSpec {
   Material soil;  ///< sphere material (friction, restitution, rolling friction)
@@ -75,6 +106,7 @@ struct TriaxialSpec {
   bool deposit_without_rolling = false;
   std::uint64_t seed = 1;
   double time_step_fraction = 0.2;  ///< of the Rayleigh step
+  TriaxialBonding bonding;
   BackendOptions options;
 };
 
@@ -92,6 +124,9 @@ struct TriaxialResult {
   std::vector<TriaxialRecord> records;
   double peak_friction_angle_degrees = 0.0;
   double peak_axial_strain = 0.0;
+  /// The record of the largest deviator stress sigma_1 - sigma_3 (the failure state for a
+  /// Mohr-Coulomb envelope; with cohesion it need not be the record of the largest angle).
+  TriaxialRecord peak_deviator;
   /// asin of the mean stress ratio (s1 - s3)/(s1 + s3) over the critical-state window (NaN when
   /// no record lies in it).
   double critical_friction_angle_degrees = 0.0;
@@ -117,9 +152,25 @@ struct TriaxialResult {
   /// rolling torques, J: whether the rolling resistance takes part.
   double friction_work = 0.0;
   double rolling_work = 0.0;
-  /// The energy ledger over the test: (E + D - W - E0) / D at the end (E mechanical, D dissipated,
-  /// W the planes' work); ~0 when the books close.
+  /// The energy ledger over the test: (E + D - W - E0 - B) / D at the end (E mechanical, D
+  /// dissipated, W the planes' work, B = bond_break_contact_energy); ~0 when the books close.
   double ledger_closure = 0.0;
+  /// Bonds (0 without): created, broken over the test, per sphere (2 x created / spheres), the
+  /// energy released by breakage (in the ledger's dissipation), stored in the intact bonds at the
+  /// end, and the elastic energy of the sphere-sphere contacts that the new, unstressed bonds
+  /// replaced when they were created after consolidation (J; it leaves the books there: the
+  /// ledger is closed over each backend's own stage and summed).
+  std::int64_t bonds_created = 0;
+  std::int64_t bonds_broken = 0;
+  std::int64_t bonds_broken_at_peak = 0;  ///< by the end of the peak-deviator record
+  double bonds_per_sphere = 0.0;
+  double bond_breakage_work = 0.0;
+  double bond_elastic_end = 0.0;
+  double bonding_contact_energy_removed = 0.0;
+  /// The Hertz elastic energy of the pairs whose bond (replacing the contact) broke at an
+  /// overlap, at the step it broke (J): the contact law takes the pair back at that overlap, so
+  /// this energy enters with no work done for it. The ledger closure books it as a source.
+  double bond_break_contact_energy = 0.0;
   double axial_strain_rate = 0.0;     ///< 1/s
   double inertial_number = 0.0;       ///< at sigma_3 with that rate
   double servo_speed_cap = 0.0;       ///< m/s
