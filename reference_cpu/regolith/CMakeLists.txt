@@ -12,12 +12,13 @@ add_library(touchdown_regolith
   bed_file.cpp
   confined_compression.cpp
   angle_of_repose.cpp
-  triaxial_test.cpp
-  mohr_coulomb_fit.cpp)
+  triaxial_test.cpp)
 target_include_directories(touchdown_regolith PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(touchdown_regolith
   PUBLIC touchdown_interface touchdown_backends
-  PRIVATE touchdown_warnings touchdown_io fmt::fmt)
+  PRIVATE touchdown_warnings touchdown_io fmt::fmt
+  # clump beds: the union mass properties (bed_generator.cpp, triaxial_test.cpp)
+  touchdown_cpu_dem)
 
 add_executable(touchdown_make_bed make_bed.cpp)
 target_link_libraries(touchdown_make_bed PRIVATE touchdown_regolith CLI11::CLI11 fmt::fmt

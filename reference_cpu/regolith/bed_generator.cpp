@@ -9,7 +9,9 @@
 
 #include <fmt/core.h>
 
+#include "touchdown/clump_pose.hpp"
 #include "touchdown/errors.hpp"
+#include "touchdown/reference_cpu/clump_mass_properties.hpp"
 #include "touchdown/stable_time_step.hpp"
 
 namespace touchdown::regolith {
@@ -85,14 +87,30 @@ Scene deposition_scene(const BedSpec& spec) {
   scene.gravity = spec.gravity;
 
   const Vec3 size = hi - lo;
+  // Clump grains: the union's volume per unit radius cubed, and the reach B of the shape from
+  // its origin (the clump of drawn radius r fits in a sphere of radius B r about the origin).
+  double clump_volume_factor = 1.0;  // union volume / (4/3 pi r^3)
+  double reach = 1.0;
+  if (spec.clump_shape) {
+    const ClumpMassProperties shape = clump_mass_properties(
+        *spec.clump_shape, scene.clumps.integration_columns, "bed spec: clump_shape");
+    clump_volume_factor = shape.volume / ((4.0 / 3.0) * M_PI);
+    reach = 0.0;
+    for (std::size_t k = 0; k < spec.clump_shape->member_radii.size(); ++k) {
+      reach = std::max(reach, norm(spec.clump_shape->member_offsets[k]) + spec.clump_shape->member_radii[k]);
+    }
+    scene.clumps.templates.push_back(*spec.clump_shape);
+  }
   const std::int64_t count =
       spec.particle_count
           ? *spec.particle_count
           : static_cast<std::int64_t>(std::ceil(spec.assumed_solid_fraction * size.x * size.y *
-                                                size.z / spec.sizes.mean_volume()));
+                                                size.z /
+                                                (clump_volume_factor * spec.sizes.mean_volume())));
   // A loose lattice: cells of 2.2 r_max, each sphere jittered inside its cell so that no two
-  // overlap and none touches a wall; layers stack upwards from the floor.
-  const double r_max = spec.sizes.max_radius;
+  // overlap and none touches a wall; layers stack upwards from the floor. A clump of reach B:
+  // cells of 2.2 B r_max.
+  const double r_max = spec.sizes.max_radius * reach;
   const double cell = 2.2 * r_max;
   const auto per_row = static_cast<std::int64_t>(std::floor(size.x / cell));
   const auto per_column = static_cast<std::int64_t>(std::floor(size.y / cell));
@@ -117,7 +135,17 @@ Scene deposition_scene(const BedSpec& spec) {
                       lo.y + (static_cast<double>(b) + 0.5) * pitch_y + jb,
                       lo.z + (static_cast<double>(layer) + 0.5) * cell + jc};
     const Vec3 velocity{kick * symmetric(), kick * symmetric(), kick * symmetric()};
-    scene.particles.add(centre, radius, 0, velocity);
+    if (!spec.clump_shape) {
+      scene.particles.add(centre, radius, 0, velocity);
+      continue;
+    }
+    Clump clump;
+    clump.scale = radius;
+    clump.position = centre;
+    const double u1 = random.uniform(), u2 = random.uniform(), u3 = random.uniform();
+    clump.orientation = uniform_rotation(u1, u2, u3);
+    clump.velocity = velocity;
+    append_clump(scene, clump, 0);
   }
   scene.time.step = spec.time_step_fraction * rayleigh_time_step(scene);
   return scene;
@@ -135,6 +163,7 @@ GeneratedBed generate_bed(const BedSpec& spec) {
     const double r = scene.particles.radius[i];
     mass += spec.particle_material.density * (4.0 / 3.0) * M_PI * r * r * r;
   }
+  // (With clumps this counts the members' overlaps twice: it only scales the settling tolerance.)
   const double energy_scale = mass * norm(spec.gravity) * 2.0 * spec.sizes.max_radius;
   const double dt = scene.time.step;
   const auto check_steps = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::ceil(spec.check_interval / dt)));
@@ -163,6 +192,13 @@ GeneratedBed generate_bed(const BedSpec& spec) {
   out.scene.particles.position = settled.particles.position;
   for (Vec3& v : out.scene.particles.velocity) v = Vec3{};
   for (Vec3& w : out.scene.particles.angular_velocity) w = Vec3{};
+  if (!scene.clumps.empty()) {
+    out.scene.clumps.bodies = backend->read_clumps();
+    for (Clump& c : out.scene.clumps.bodies) {
+      c.velocity = Vec3{};
+      c.angular_velocity = Vec3{};
+    }
+  }
   const Vec3 size = spec.region.upper - spec.region.lower;
   out.statistics =
       measure_bed(out.scene.particles, out.scene.materials, BedFrame{spec.region.lower.z, size.x * size.y});

@@ -49,11 +49,21 @@ struct BedSpec {
   double max_settling_time = 20.0;   ///< s; not settled by then: an error
   BackendKind backend = BackendKind::cpu;
   BackendOptions options;
+  /// Clump grains (docs/theory/dem.md "Clumps"): when set, each lattice cell gets one rigid clump
+  /// of this shape instead of a sphere. Its member offsets and radii are in units of the drawn
+  /// radius (the clump's Clump::scale); it is turned to a uniformly random orientation and
+  /// jittered inside a cell of 2.2 r_max B, B = max_k (|offset_k| + radius_k), so that it fits
+  /// at any orientation. The count from assumed_solid_fraction uses the union's volume. Unset:
+  /// spheres, bit for bit as before.
+  std::optional<ClumpTemplate> clump_shape;
 };
 
 struct GeneratedBed {
   /// Materials (particle 0, wall 1), the box planes (floor, x-, x+, y-, y+) and the settled
-  /// particles with zero velocities; gravity and time step as used.
+  /// particles with zero velocities; gravity and time step as used. With clump grains, the
+  /// settled clumps (scene.clumps, at rest) and their members as the particles. `statistics`
+  /// then treats the members as spheres (the overlaps of a clump's members count as solid twice
+  /// and as contacts); the triaxial test measures clump samples itself.
   Scene scene;
   BedStatistics statistics;
   double settling_time = 0.0;     ///< simulated s until settled
