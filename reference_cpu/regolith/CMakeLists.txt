@@ -12,7 +12,8 @@ add_library(touchdown_regolith
   bed_file.cpp
   confined_compression.cpp
   angle_of_repose.cpp
-  triaxial_test.cpp)
+  triaxial_test.cpp
+  mohr_coulomb_fit.cpp)
 target_include_directories(touchdown_regolith PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(touchdown_regolith
   PUBLIC touchdown_interface touchdown_backends
