@@ -356,7 +356,8 @@ TD_HOST_DEVICE TD_INLINE void clear_history(const OrderedBuffer<Real>& list, std
 /// Sums the contact forces on particle k (with gravity) in the reference's order, advancing its
 /// history by `history_dt`. kRecord: also the per-contact energies, counts and plane forces
 /// (each sphere pair counted by its first partner only). kExtras: the scene has bonds, absorbing
-/// planes or meshes (without, their terms are compiled out: a plain bed pays nothing for them).
+/// planes, meshes, capsules or the elastic-plastic rolling history (without, their terms are
+/// compiled out: a plain bed pays nothing for them).
 template <typename Real, bool kRecord, bool kExtras>
 TD_HOST_DEVICE TD_INLINE Gathered<Real> gather_contacts(const KernelArguments<Real>& a,
                                                         const ParticleBuffer<Real>& s,
@@ -370,7 +371,9 @@ TD_HOST_DEVICE TD_INLINE Gathered<Real> gather_contacts(const KernelArguments<Re
   const RunConstants& c = a.constants;
   const std::uint32_t n = c.particle_count;
   const bool rolling_enabled = c.rolling_enabled != 0;
-  const bool rolling_history = c.rolling_history_enabled != 0;
+  // The elastic-plastic rolling history counts as an extra (has_extras): a plain bed's kernel
+  // compiles it out.
+  const bool rolling_history = kExtras && c.rolling_history_enabled != 0;
   const PairPropertiesT<Real>* pair_table = pair_table_of<Real>(c);
   // The particle's scalars in the law's type (identity for double).
   const Real radius_i = static_cast<Real>(me.radius);
@@ -407,7 +410,10 @@ TD_HOST_DEVICE TD_INLINE Gathered<Real> gather_contacts(const KernelArguments<Re
     if (rolling_history) {
       rolling_torque_history = V{list.rolling_x[slot], list.rolling_y[slot], list.rolling_z[slot]};
     }
-    V* const rolling_slot = rolling_history ? &rolling_torque_history : nullptr;
+    // Passed whenever the kernel has the extras (a select of pointers would keep the torque in
+    // local memory): without a rolling history the law writes at most a zero into it for an
+    // elastic-plastic pair with mu_r = 0, which is not stored, and ignores it for the others.
+    V* const rolling_slot = kExtras ? &rolling_torque_history : nullptr;
     if ((entry & kPlaneEntryBit) == 0u) {
       const Double4 pj = s.position_radius[entry];
       const Int2 id_j = list.material_id[entry];
@@ -701,11 +707,11 @@ TD_HOST_DEVICE TD_INLINE void drift_particle(const KernelArguments<Real>& a,
   }
 }
 
-/// Whether the scene has bonds, absorbing planes, meshes or capsule chains (the step kernels'
-/// kExtras).
+/// Whether the scene has bonds, absorbing planes, meshes, capsule chains or the elastic-plastic
+/// rolling history (the step kernels' kExtras).
 TD_HOST_DEVICE TD_INLINE bool has_extras(const RunConstants& c) {
   return c.bonds.count != 0u || c.absorbing.entry_count != 0u || c.meshes.count != 0 ||
-         c.capsules.count != 0;
+         c.capsules.count != 0 || c.rolling_history_enabled != 0;
 }
 
 /// One particle's share of a step in the given mode. Reads state[parity], writes
