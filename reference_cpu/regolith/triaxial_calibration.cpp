@@ -95,6 +95,11 @@ int main(int argc, char** argv) {
                "bond the struck-off sample, then consolidate (default: bond after consolidation)");
   app.add_option("--bond-step-fraction", spec.bonding.time_step_fraction,
                  "time step / Rayleigh step of the bonded stages");
+  std::string grain = "sphere";
+  app.add_option("--grain", grain,
+                 "grain shape: sphere, dimer (2 spheres, aspect 1.5) or tetra (4 spheres on a "
+                 "regular tetrahedron of edge r); clumps of the drawn radius r, --count counts them")
+      ->check(CLI::IsMember({"sphere", "dimer", "tetra"}));
   app.add_flag("--envelope", envelope, "fit c and phi over the confining stresses of each soil");
   CLI11_PARSE(app, argc, argv);
   if (bond_modulus > 0.0) spec.bonding.settings.youngs_modulus = bond_modulus;
@@ -104,6 +109,21 @@ int main(int argc, char** argv) {
   spec.soil.rolling_model = rolling_model == "elastic_plastic" ? RollingModel::elastic_plastic
                                                                : RollingModel::constant_torque;
   fmt::print("rolling model: {}\n", rolling_model);
+  if (grain != "sphere") {
+    // Template lengths in units of the drawn radius (BedSpec::clump_shape).
+    ClumpTemplate shape;
+    shape.name = grain;
+    if (grain == "dimer") {
+      shape.member_offsets = {{-0.5, 0.0, 0.0}, {0.5, 0.0, 0.0}};  // length 3, width 2: 1.5
+    } else {
+      const double a = 1.0 / std::sqrt(8.0);  // vertices (+-a, +-a, +-a), even sign count: edge 1
+      shape.member_offsets = {{a, a, a}, {a, -a, -a}, {-a, a, -a}, {-a, -a, a}};
+    }
+    shape.member_radii.assign(shape.member_offsets.size(), 1.0);
+    spec.clump_shape = shape;
+    fmt::print("grains: {} clumps of {} spheres; 'spheres' below counts clumps\n", grain,
+               shape.member_radii.size());
+  }
   spec.sizes = {radii[0], radii[1]};
   spec.deposition_gravity = {0.0, 0.0, -gravity};
   spec.options.threads = threads;
@@ -155,7 +175,8 @@ int main(int argc, char** argv) {
             fmt::print("| {} | {} | {} | {:.1f} | {} | {} | {:.3f} | {:.2f} | {:.2f} | {:.1f} | {:.3f} | {:.1f} | {:.1f} "
                        "| {:.3f} | {:.3f} | {:.3f} | {} / {} | {:.4g} | {:.4g} / {:.4g} "
                        "| {:.3g} | {:.2g} | {:+.2e} | {:.1e} | {:.1e} | {:.1e} | {:.4g} | {:.4g} | {:.1e} | {} | {:.0f} |\n",
-                       spec.soil.friction, rolling, bond_label, confining / 1e3, seed, r.sample_particles,
+                       spec.soil.friction, rolling, bond_label, confining / 1e3, seed,
+                       r.sample_clumps > 0 ? r.sample_clumps : r.sample_particles,
                        r.initial_porosity, r.initial_coordination, r.bonds_per_sphere,
                        r.peak_friction_angle_degrees, r.peak_axial_strain, r.critical_friction_angle_degrees,
                        r.critical_friction_angle_spread_degrees, (q.sigma_1 - q.sigma_3) / 1e3,

@@ -11,8 +11,10 @@
 
 #include <fmt/format.h>
 
+#include "touchdown/clump_pose.hpp"
 #include "touchdown/contact/pair_properties.hpp"
 #include "touchdown/errors.hpp"
+#include "touchdown/reference_cpu/clump_mass_properties.hpp"
 #include "touchdown/regolith/bond_creation.hpp"
 #include "touchdown/stable_time_step.hpp"
 
@@ -67,6 +69,9 @@ void validate(const TriaxialSpec& s) {
   require_in("soil.density", s.soil.density, 0.0, 1e6);
   require_in("soil.friction", s.soil.friction, 0.0, 1e3, false);
   require_in("soil.rolling_friction", s.soil.rolling_friction, 0.0, 1e3, false);
+  if (s.clump_shape && s.bonding.enabled) {
+    reject("clump_shape with bonding.enabled: the CPU reference runs clumps without bonds");
+  }
   if (s.bonding.enabled) {
     const ParallelBondSettings& b = s.bonding.settings;
     const auto strength = [](const char* key, double value) {
@@ -275,10 +280,22 @@ TriaxialResult triaxial_test(const TriaxialSpec& spec) {
   validate(spec);
   const auto wall_start = std::chrono::steady_clock::now();
   TriaxialResult out;
-  const double d_max = 2.0 * spec.sizes.max_radius;
-  const double d_mean = spec.sizes.min_radius + spec.sizes.max_radius;
-  const double side =
-      std::cbrt(static_cast<double>(spec.particle_count) * spec.sizes.mean_volume() / 0.58);
+  // Clump grains: the union's volume per unit radius cubed (1 for spheres) and the reach B of
+  // the shape from its origin (BedSpec::clump_shape).
+  double volume_factor = 1.0, reach = 1.0;
+  if (spec.clump_shape) {
+    const ClumpMassProperties shape =
+        clump_mass_properties(*spec.clump_shape, ClumpSet{}.integration_columns, "triaxial spec: clump_shape");
+    volume_factor = shape.volume / ((4.0 / 3.0) * M_PI);
+    reach = 0.0;
+    for (std::size_t k = 0; k < spec.clump_shape->member_radii.size(); ++k) {
+      reach = std::max(reach, norm(spec.clump_shape->member_offsets[k]) + spec.clump_shape->member_radii[k]);
+    }
+  }
+  const double d_max = 2.0 * spec.sizes.max_radius * reach;
+  const double d_mean = (spec.sizes.min_radius + spec.sizes.max_radius) * std::cbrt(volume_factor);
+  const double side = std::cbrt(static_cast<double>(spec.particle_count) * volume_factor *
+                                spec.sizes.mean_volume() / 0.58);
   out.sample_side = side;
 
   // Deposition: the bed generator, the sample's material on the walls (as a landing bed).
@@ -296,6 +313,7 @@ TriaxialResult triaxial_test(const TriaxialSpec& spec) {
   bed_spec.options = spec.options;
   bed_spec.kinetic_energy_tolerance = spec.deposition_kinetic_tolerance;
   bed_spec.max_settling_time = spec.max_deposition_time;
+  bed_spec.clump_shape = spec.clump_shape;
   const GeneratedBed bed = generate_bed(bed_spec);
   out.deposited_porosity = bed.statistics.porosity;
 
@@ -317,11 +335,29 @@ TriaxialResult triaxial_test(const TriaxialSpec& spec) {
   scene.pair_overrides.push_back(smooth);
   double top = 0.0, solid_volume = 0.0;
   const ParticleArrays& p = bed.scene.particles;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (!(p.position[i].z < cut)) continue;
-    scene.particles.add(p.position[i], p.radius[i], 0);
-    top = std::max(top, p.position[i].z + p.radius[i]);
-    solid_volume += (4.0 / 3.0) * M_PI * p.radius[i] * p.radius[i] * p.radius[i];
+  if (!spec.clump_shape) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      if (!(p.position[i].z < cut)) continue;
+      scene.particles.add(p.position[i], p.radius[i], 0);
+      top = std::max(top, p.position[i].z + p.radius[i]);
+      solid_volume += (4.0 / 3.0) * M_PI * p.radius[i] * p.radius[i] * p.radius[i];
+    }
+  } else {
+    // Whole clumps, kept by their centre of mass; the solid is the union's volume.
+    scene.clumps.templates = bed.scene.clumps.templates;
+    const ClumpMassProperties shape =
+        clump_mass_properties(*spec.clump_shape, scene.clumps.integration_columns);
+    for (Clump c : bed.scene.clumps.bodies) {
+      const Vec3 centre = c.position + rotation_matrix(c.orientation) * (c.scale * shape.centre);
+      if (!(centre.z < cut)) continue;
+      const auto first = static_cast<std::size_t>(c.first_particle);
+      append_clump(scene, c, 0);
+      for (std::size_t k = 0; k < spec.clump_shape->member_radii.size(); ++k) {
+        top = std::max(top, p.position[first + k].z + p.radius[first + k]);
+      }
+      solid_volume += shape.volume * c.scale * c.scale * c.scale;
+    }
+    out.sample_clumps = static_cast<std::int64_t>(scene.clumps.bodies.size());
   }
   out.sample_particles = static_cast<std::int64_t>(scene.particles.size());
   Box box;
@@ -467,7 +503,8 @@ TriaxialResult triaxial_test(const TriaxialSpec& spec) {
   out.initial_porosity = 1.0 - solid_volume / volume_0;
   out.initial_coordination = 2.0 *
                              static_cast<double>(sample->backend().contact_statistics().particle_contacts) /
-                             static_cast<double>(out.sample_particles);
+                             static_cast<double>(out.sample_clumps > 0 ? out.sample_clumps
+                                                                       : out.sample_particles);
   const std::int64_t broken_0 = sample->backend().energies().broken_bonds;
 
   // Shearing: the lid at constant speed, the lateral planes servo-held at sigma_3.

@@ -21,6 +21,7 @@
 /// capped so that the wall never drives the sample faster than a quasi-static rate.
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "touchdown/backend.hpp"
@@ -104,6 +105,11 @@ struct TriaxialSpec {
   /// box, as the landing beds are made (touchdown_earth_drop --rolling-friction). Default off:
   /// the deposition uses the soil as given.
   bool deposit_without_rolling = false;
+  /// Clump grains (BedSpec::clump_shape; lengths in units of the drawn radius): particle_count
+  /// then counts clumps; the sample side uses the union's volume, the inertial number the
+  /// volume-equivalent diameter d_mean (V_union / V_sphere)^(1/3), and the strike-off keeps the
+  /// clumps whose centre of mass lies below the cut. Unset: spheres, as before.
+  std::optional<ClumpTemplate> clump_shape;
   std::uint64_t seed = 1;
   double time_step_fraction = 0.2;  ///< of the Rayleigh step
   TriaxialBonding bonding;
@@ -132,11 +138,14 @@ struct TriaxialResult {
   double critical_friction_angle_degrees = 0.0;
   /// Standard deviation of the records' angles in that window (fluctuation, not error), deg.
   double critical_friction_angle_spread_degrees = 0.0;
-  std::int64_t sample_particles = 0;
+  std::int64_t sample_particles = 0;  ///< spheres (with clumps: their members)
+  std::int64_t sample_clumps = 0;     ///< clumps in the sample (0 for spheres)
   double sample_side = 0.0;           ///< L (deposition box side), m
   double initial_height = 0.0;        ///< H0 after consolidation, m
   double initial_porosity = 0.0;      ///< after consolidation
-  double initial_coordination = 0.0;  ///< 2 x sphere-sphere contacts / spheres, after consolidation
+  /// 2 x sphere-sphere contacts / spheres after consolidation; with clumps, 2 x member contacts
+  /// (between clumps) / clumps (two clumps touching at two member pairs count two).
+  double initial_coordination = 0.0;
   double deposited_porosity = 0.0;    ///< the bed's core porosity before the strike-off
   /// Over the hold: mean stress at its start and end (Pa), and the kinetic energy at its end
   /// relative to sigma_3 V (a measure of rocking).
