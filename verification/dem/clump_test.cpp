@@ -241,8 +241,8 @@ TEST(Clump, TorqueFreeAsymmetricBodyConservesMomentumAndEnergy) {
   // The centre moves at constant velocity: rounding of 1000 additions of 4e-4 m to ~0.3 m
   // (1 ulp = 5.6e-17 m each: <= 5.6e-14 m; measured 2.7e-14).
   EXPECT_LT(run.centre_error, 1e-13);
-  // Energy: the splitting's O(dt^2) error, bounded (symplectic); measured 1.3e-5 at this step
-  // (|w| dt = 0.012); bound x4.
+  // Energy: the splitting's O(dt^2) error, bounded (symplectic); measured 6.5e-6 at this step
+  // (|w| dt = 0.012); bound 5e-5 (about 8x).
   std::printf("dt 2e-3: max |E/E0 - 1| = %.3e\n", run.max_energy_error);
   EXPECT_LT(run.max_energy_error, 5e-5);
 }
