@@ -14,6 +14,7 @@ add_library(touchdown_io
   src/section_time.cpp
   src/section_output.cpp
   src/section_bonds.cpp
+  src/section_clumps.cpp
   src/section_boundaries.cpp
   src/section_multibody.cpp
   src/section_structure.cpp

@@ -8,7 +8,7 @@ std::span<const SectionEntry> scene_sections() {
   // Processing order matters: names are defined before they are used, particles exist before the
   // time step is checked against their Rayleigh step, and the end time is known before output
   // defaults are derived from it.
-  static constexpr std::array<SectionEntry, 17> table{{
+  static constexpr std::array<SectionEntry, 18> table{{
       {"schema_version", parse_schema_version, true},
       {"materials", parse_materials, true},
       {"material_pairs", parse_material_pairs, false},
@@ -18,6 +18,7 @@ std::span<const SectionEntry> scene_sections() {
       {"neighbours", parse_neighbours, false},
       {"safety", parse_safety, false},
       {"particles", parse_particles, false},
+      {"clumps", parse_clumps, false},
       {"bonds", parse_bonds, false},
       {"boundaries", parse_boundaries, false},
       {"gravity", parse_gravity, false},

@@ -47,6 +47,7 @@ void parse_schema_version(const std::optional<Value>& section, SceneBuilder& bui
 void parse_materials(const std::optional<Value>& section, SceneBuilder& builder);
 void parse_material_pairs(const std::optional<Value>& section, SceneBuilder& builder);
 void parse_particles(const std::optional<Value>& section, SceneBuilder& builder);
+void parse_clumps(const std::optional<Value>& section, SceneBuilder& builder);
 void parse_bonds(const std::optional<Value>& section, SceneBuilder& builder);
 void parse_boundaries(const std::optional<Value>& section, SceneBuilder& builder);
 void parse_planes(const std::optional<Value>& section, SceneBuilder& builder);

@@ -36,3 +36,9 @@ if(TARGET touchdown_io_meshes AND TARGET touchdown_regolith)
   touchdown_add_test(NAME io_lander_meshes_test SOURCES lander_meshes_test.cpp
     LIBS touchdown_io_meshes touchdown_regolith fmt::fmt)
 endif()
+
+# The `clumps` section (rigid multi-sphere clumps), run on the CPU reference.
+if(TARGET touchdown_cpu_dem)
+  touchdown_add_test(NAME io_clump_section_test SOURCES clump_section_test.cpp
+                     LIBS touchdown_io touchdown_cpu_dem fmt::fmt)
+endif()

@@ -1,0 +1,82 @@
+// Section `clumps`: rigid multi-sphere clumps (docs/theory/dem.md "Clumps"): templates by name,
+// bodies placing them. Each body's members are appended to the particles, after those of the
+// `particles` section, in template order, at the rigid pose and motion (append_clump).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "scene_sections.hpp"
+#include "touchdown/clump_pose.hpp"
+
+namespace touchdown::io::detail {
+namespace {
+
+mbd::Quaternion read_orientation(const Value& v) {
+  const std::vector<Value> q = v.elements();
+  if (q.size() != 4) v.fail(fmt::format("expected [w, x, y, z], got {} numbers", q.size()));
+  const mbd::Quaternion out{q[0].as_double(), q[1].as_double(), q[2].as_double(), q[3].as_double()};
+  const double n = quaternion_norm(out);
+  if (!(n > 0.0) || !std::isfinite(n)) v.fail("the quaternion must be finite and non-zero");
+  return normalised(out);
+}
+
+}  // namespace
+
+void parse_clumps(const std::optional<Value>& section, SceneBuilder& builder) {
+  if (!section) return;
+  Scene& scene = builder.out.scene;
+  MapReader m(*section);
+  scene.clumps.integration_columns = static_cast<int>(
+      m.number("integration_columns", scene.clumps.integration_columns, Bounds::closed(8.0, 1e5)));
+  std::map<std::string, int> template_index;
+  const Value templates = m.required("templates");
+  MapReader names(templates);
+  if (templates.is_null() || templates.node().size() == 0) templates.fail("define at least one template");
+  for (auto it = templates.node().begin(); it != templates.node().end(); ++it) {
+    const std::string name = it->first.Scalar();
+    names.has(name);
+    const Value value = templates.child(it->second, name, it->first.Mark());
+    MapReader t(value);
+    ClumpTemplate shape;
+    shape.name = name;
+    const Value members = t.required("members");
+    for (const Value& item : members.elements()) {
+      MapReader member(item);
+      shape.member_offsets.push_back(member.required("offset").as_vec3());
+      shape.member_radii.push_back(member.required_number("radius", Bounds::positive()));
+      member.finish();
+    }
+    if (shape.member_radii.empty()) members.fail("list at least one member");
+    t.finish();
+    template_index[name] = static_cast<int>(scene.clumps.templates.size());
+    scene.clumps.templates.push_back(shape);
+  }
+  names.finish();
+  const Value bodies = m.required("bodies");
+  for (const Value& item : bodies.elements()) {
+    MapReader b(item);
+    const Value template_name = b.required("template");
+    const auto found = template_index.find(template_name.as_string());
+    if (found == template_index.end()) {
+      std::string list;
+      for (const auto& [name, index] : template_index) list += (list.empty() ? "" : ", ") + name;
+      template_name.fail(fmt::format("no template '{}'; defined: {}", template_name.as_string(), list));
+    }
+    Clump c;
+    c.template_index = found->second;
+    const int material = builder.material(b.required("material"));
+    c.scale = b.number("scale", 1.0, Bounds::positive());
+    c.position = b.required("position").as_vec3();
+    if (const auto v = b.optional("orientation")) c.orientation = read_orientation(*v);
+    if (const auto v = b.optional("velocity")) c.velocity = v->as_vec3();
+    if (const auto v = b.optional("angular_velocity")) c.angular_velocity = v->as_vec3();
+    b.finish();
+    append_clump(scene, c, material);
+  }
+  if (scene.clumps.bodies.empty()) bodies.fail("list at least one body");
+  m.finish();
+}
+
+}  // namespace touchdown::io::detail
