@@ -462,6 +462,48 @@ TEST(Clump, AxialCollisionOfTwoDimersMatchesTwoSpheresOfTheClumpMass) {
   EXPECT_LT(std::fabs(ca.velocity.y) + std::fabs(ca.velocity.z), 1e-12 * speed);
 }
 
+/// The drop scene with its floor as a plane or as a triangle mesh in the same place.
+Scene drop_on_floor(bool mesh_floor, double time_step) {
+  Scene s = drop_scene(time_step);
+  if (!mesh_floor) return s;
+  s.planes.clear();
+  TriangleMesh floor;
+  floor.name = "floor mesh";
+  floor.vertices = {{-1.0, -1.0, 0.0}, {1.0, -1.0, 0.0}, {1.0, 1.0, 0.0}, {-1.0, 1.0, 0.0}};
+  floor.triangles = {{0, 1, 2}, {0, 2, 3}};
+  s.meshes.push_back(floor);
+  return s;
+}
+
+TEST(Clump, AClumpOnATriangleMeshFloorMovesAsOnThePlane) {
+  // Members touch meshes through the mesh contact code: a face contact is the plane's contact
+  // (same normal, overlap, lever arm and law), so the clump's motion and books agree to rounding.
+  BackendOptions options;
+  options.threads = 1;
+  auto on_plane = make_cpu_dem_backend(drop_on_floor(false, 2.5e-5), options);
+  auto on_mesh = make_cpu_dem_backend(drop_on_floor(true, 2.5e-5), options);
+  const EnergyReport e0 = on_mesh->energies();
+  double worst = 0.0;
+  for (int k = 0; k < 40; ++k) {
+    on_plane->advance(500);
+    on_mesh->advance(500);
+    const ClumpState a = states(*on_plane)[0], b = states(*on_mesh)[0];
+    worst = std::max(worst, norm(a.centre_of_mass - b.centre_of_mass) / 0.005);
+    worst = std::max(worst, angle_between(a.body_orientation, b.body_orientation));
+  }
+  const EnergyReport e = on_mesh->energies();
+  std::printf("largest difference plane/mesh %.3e; mesh books closure %.3e of %.3e J\n", worst,
+              total_energy_closure(e, e0), e0.mechanical() - e.gravitational_potential);
+  EXPECT_GT(e.dissipated(), 0.5 * (e0.mechanical() - e.gravitational_potential));  // it landed
+  // Rounding in the two contact codes' arithmetic, amplified through the bounces (measured
+  // 1.2e-11); bound 1e-8 of the radius or radian.
+  EXPECT_LT(worst, 1e-8);
+  // The books close on the mesh as on the plane at this step (3.5e-4 of the dissipated, the
+  // drop test's dt = 2.5e-5 value): bound 5e-4.
+  EXPECT_LT(std::fabs(total_energy_closure(e, e0)) / (e0.mechanical() - e.gravitational_potential),
+            5e-4);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Intra-clump pairs
 
