@@ -100,6 +100,11 @@ int main(int argc, char** argv) {
                  "grain shape: sphere, dimer (2 spheres, aspect 1.5) or tetra (4 spheres on a "
                  "regular tetrahedron of edge r); clumps of the drawn radius r, --count counts them")
       ->check(CLI::IsMember({"sphere", "dimer", "tetra"}));
+  double spacing = 1.0;
+  app.add_option("--member-spacing", spacing,
+                 "clump grains: distance between member centres in radii (dimer: aspect "
+                 "(spacing + 2) / 2; tetra: the edge)")
+      ->check(CLI::Range(0.05, 2.0));
   app.add_flag("--envelope", envelope, "fit c and phi over the confining stresses of each soil");
   CLI11_PARSE(app, argc, argv);
   if (bond_modulus > 0.0) spec.bonding.settings.youngs_modulus = bond_modulus;
@@ -114,15 +119,18 @@ int main(int argc, char** argv) {
     ClumpTemplate shape;
     shape.name = grain;
     if (grain == "dimer") {
-      shape.member_offsets = {{-0.5, 0.0, 0.0}, {0.5, 0.0, 0.0}};  // length 3, width 2: 1.5
+      // Length spacing + 2, width 2: aspect 1.5 at the default spacing 1.
+      shape.member_offsets = {{-0.5 * spacing, 0.0, 0.0}, {0.5 * spacing, 0.0, 0.0}};
     } else {
-      const double a = 1.0 / std::sqrt(8.0);  // vertices (+-a, +-a, +-a), even sign count: edge 1
+      // Vertices (+-a, +-a, +-a) with an even count of minus signs: edge sqrt(8) a = spacing.
+      const double a = spacing / std::sqrt(8.0);
       shape.member_offsets = {{a, a, a}, {a, -a, -a}, {-a, a, -a}, {-a, -a, a}};
     }
     shape.member_radii.assign(shape.member_offsets.size(), 1.0);
     spec.clump_shape = shape;
-    fmt::print("grains: {} clumps of {} spheres; 'spheres' below counts clumps\n", grain,
-               shape.member_radii.size());
+    fmt::print("grains: {} clumps of {} spheres, member spacing {} radii; 'spheres' below counts "
+               "clumps\n",
+               grain, shape.member_radii.size(), spacing);
   }
   spec.sizes = {radii[0], radii[1]};
   spec.deposition_gravity = {0.0, 0.0, -gravity};
@@ -130,7 +138,7 @@ int main(int argc, char** argv) {
 
   fmt::print("| mu | mu_r | bond tensile / shear (kPa) | sigma_3 (kPa) | seed | spheres | n0 | Z0 "
              "| bonds per sphere | phi_peak (deg) | at strain | phi_cs (deg) | cs spread (deg) "
-             "| q_peak = s1 - s3 (kPa) | s3 there (kPa) | at strain | bonds broken by then / at end "
+             "| q_peak = s1 - s3 (kPa) | s3 there (kPa) | at strain | bonds broken before the shear / by then / at end "
              "| breakage work (J) | contact energy removed at bonding / created at breaks (J) | rate (1/s) | I | hold drift | hold KE/(s3 V) "
              "| hold rms v (m/s) | hold rms w r (m/s) | rolling work (J) | sliding work (J) | ledger closure | steps "
              "| wall (s) |\n");
@@ -173,14 +181,15 @@ int main(int argc, char** argv) {
             }
             const regolith::TriaxialRecord& q = r.peak_deviator;
             fmt::print("| {} | {} | {} | {:.1f} | {} | {} | {:.3f} | {:.2f} | {:.2f} | {:.1f} | {:.3f} | {:.1f} | {:.1f} "
-                       "| {:.3f} | {:.3f} | {:.3f} | {} / {} | {:.4g} | {:.4g} / {:.4g} "
+                       "| {:.3f} | {:.3f} | {:.3f} | {} / {} / {} | {:.4g} | {:.4g} / {:.4g} "
                        "| {:.3g} | {:.2g} | {:+.2e} | {:.1e} | {:.1e} | {:.1e} | {:.4g} | {:.4g} | {:.1e} | {} | {:.0f} |\n",
                        spec.soil.friction, rolling, bond_label, confining / 1e3, seed,
                        r.sample_clumps > 0 ? r.sample_clumps : r.sample_particles,
                        r.initial_porosity, r.initial_coordination, r.bonds_per_sphere,
                        r.peak_friction_angle_degrees, r.peak_axial_strain, r.critical_friction_angle_degrees,
                        r.critical_friction_angle_spread_degrees, (q.sigma_1 - q.sigma_3) / 1e3,
-                       q.sigma_3 / 1e3, q.axial_strain, r.bonds_broken_at_peak, r.bonds_broken,
+                       q.sigma_3 / 1e3, q.axial_strain, r.bonds_broken_before_shear,
+                       r.bonds_broken_at_peak, r.bonds_broken,
                        r.bond_breakage_work, r.bonding_contact_energy_removed,
                        r.bond_break_contact_energy, r.axial_strain_rate, r.inertial_number,
                        (r.hold_stress_end - r.hold_stress_start) / spec.confining_stress,

@@ -506,6 +506,7 @@ TriaxialResult triaxial_test(const TriaxialSpec& spec) {
                              static_cast<double>(out.sample_clumps > 0 ? out.sample_clumps
                                                                        : out.sample_particles);
   const std::int64_t broken_0 = sample->backend().energies().broken_bonds;
+  out.bonds_broken_before_shear = broken_0;
 
   // Shearing: the lid at constant speed, the lateral planes servo-held at sigma_3.
   std::array<double, kPlanes> axial_speed{};
@@ -535,7 +536,6 @@ TriaxialResult triaxial_test(const TriaxialSpec& spec) {
       if (bonded) out.bonds_broken_at_peak = sample->backend().energies().broken_bonds - broken_0;
     }
   }
-  if (bonded && bond_first) out.bonds_broken_at_peak += broken_0;  // those of the consolidation
 
   // Peak and critical state.
   double ratio_sum = 0.0, angle_sum = 0.0, angle_sq = 0.0, count = 0.0;

@@ -70,13 +70,14 @@ const TriaxialResult& run(double tensile_strength, bool before = false) {
     it = cache.emplace(key, triaxial_test(spec)).first;
     const TriaxialResult& r = it->second;
     fmt::print("tensile {:.4g} kPa{}: q_peak {:.3f} kPa at {:.3f} (s3 {:.3f} kPa), phi_peak {:.2f} deg, "
-               "bonds {} ({:.2f} per sphere), broken {} by the peak / {} at the end, breakage work "
+               "bonds {} ({:.2f} per sphere), broken {} before the shear, {} in it by the peak, {} in all; breakage work "
                "{:.4g} J, bond energy at the end {:.4g} J, contact energy removed at bonding {:.4g} J, "
                "ledger closure {:+.2e}, hold drift {:+.2e}, {} steps, {:.1f} s\n",
                tensile_strength / 1e3, before ? " (bonded before consolidation)" : "",
                (r.peak_deviator.sigma_1 - r.peak_deviator.sigma_3) / 1e3, r.peak_deviator.axial_strain,
                r.peak_deviator.sigma_3 / 1e3, r.peak_friction_angle_degrees, r.bonds_created,
-               r.bonds_per_sphere, r.bonds_broken_at_peak, r.bonds_broken, r.bond_breakage_work,
+               r.bonds_per_sphere, r.bonds_broken_before_shear, r.bonds_broken_at_peak, r.bonds_broken,
+               r.bond_breakage_work,
                r.bond_elastic_end, r.bonding_contact_energy_removed, r.ledger_closure,
                (r.hold_stress_end - r.hold_stress_start) / 5e3, r.steps, r.wall_seconds);
   }

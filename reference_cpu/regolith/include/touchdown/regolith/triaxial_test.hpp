@@ -171,7 +171,10 @@ struct TriaxialResult {
   /// ledger is closed over each backend's own stage and summed).
   std::int64_t bonds_created = 0;
   std::int64_t bonds_broken = 0;
-  std::int64_t bonds_broken_at_peak = 0;  ///< by the end of the peak-deviator record
+  /// Broken before the shear began: while the new bonds took the contacts' load over (the
+  /// re-consolidation and hold), or in the consolidation when bonded before it.
+  std::int64_t bonds_broken_before_shear = 0;
+  std::int64_t bonds_broken_at_peak = 0;  ///< in the shear, by the end of the peak-deviator record
   double bonds_per_sphere = 0.0;
   double bond_breakage_work = 0.0;
   double bond_elastic_end = 0.0;
