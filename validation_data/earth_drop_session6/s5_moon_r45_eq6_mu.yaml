@@ -1,0 +1,84 @@
+backend: cuda-double (NVIDIA H100 80GB HBM3, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: unbonded
+rolling_friction: 0.5
+rolling_model: elastic_plastic
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+particles: 182889
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.394
+bed_depth_m: 1.772
+margin_m: 1.772
+porosity: 0.4159
+bulk_density: 800.2
+coordination: 4.743
+stage1_stroke_m: 0.100
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 0
+absorbing: false
+fidelity: rigid_with_buffers
+time_step_s: 5.87249e-05
+step_fraction: 0.0500
+first_contact_s: 0.00517
+peak_leg_force_kN: 20.477
+peak_leg_force_time_s: 0.01744
+peak_leg_fz_kN: [19.011, 15.632, 20.431, 18.116]
+peak_total_force_kN: 65.419
+strut_contacts: true
+peak_strut_force_kN: [0.000, 0.000, 0.000, 0.000]
+peak_total_strut_force_kN: 0.000
+max_strut_contact_count: 0
+peak_buffer_force_kN: [18.568, 13.186, 18.489, 15.611]
+max_pad_penetration_mm: [322.98, 322.03, 266.64, 291.33]
+mean_max_pad_penetration_mm: 300.75
+final_mean_pad_penetration_mm: 299.21
+max_com_descent_mm: 297.98
+time_of_max_com_descent_s: 0.52594
+final_com_descent_mm: 296.91
+landing_time_s: 0.52083
+final_cabin_vz: 0.0141
+max_buffer_stroke_mm: [0.37, 0.26, 0.37, 0.31]
+lander_kinetic_start_J: 7991.8
+lander_mechanical_start_J: 10351.5
+lander_mechanical_end_J: 1842.1
+buffer_crush_work_J: 0.0
+soil_dissipated_J: 8520.1
+soil_mechanical_gain_J: -11.0
+soil_damping_J: 1411.5
+soil_friction_J: 5046.0
+bond_breakage_J: 0.0
+boundary_absorbed_J: 0.0
+broken_bonds: 0
+max_particle_overlap_ratio_sampled: 0.129
+ledger_E0_J: 7991.8
+ledger_E1_J: 0.0
+ledger_E2_J: -517.6
+ledger_E3_J: 0.0
+ledger_E4_J: 8509.4
+ledger_E4_measured_J: 8509.1
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: 3.568e-05
+max_ledger_closure: 3.568e-05
+final_closure: -2.178e-06
+max_closure: 2.178e-06
+steps: 17029
+wall_s: 18.9
+bed_wall_s: 3.3
+stopped: no (ran to the end)

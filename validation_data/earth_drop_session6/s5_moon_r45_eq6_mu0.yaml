@@ -1,0 +1,84 @@
+backend: cuda-double (NVIDIA H100 80GB HBM3, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: unbonded
+rolling_friction: 0
+rolling_model: elastic_plastic
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+particles: 182889
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.394
+bed_depth_m: 1.772
+margin_m: 1.772
+porosity: 0.4159
+bulk_density: 800.2
+coordination: 4.743
+stage1_stroke_m: 0.100
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 0
+absorbing: false
+fidelity: rigid_with_buffers
+time_step_s: 5.87249e-05
+step_fraction: 0.0500
+first_contact_s: 0.00517
+peak_leg_force_kN: 18.766
+peak_leg_force_time_s: 0.01750
+peak_leg_fz_kN: [16.479, 13.132, 18.681, 13.095]
+peak_total_force_kN: 56.344
+strut_contacts: true
+peak_strut_force_kN: [0.352, 0.439, 0.704, 1.207]
+peak_total_strut_force_kN: 1.207
+max_strut_contact_count: 11
+peak_buffer_force_kN: [15.580, 11.853, 17.247, 14.439]
+max_pad_penetration_mm: [752.37, 759.01, 749.53, 749.36]
+mean_max_pad_penetration_mm: 752.57
+final_mean_pad_penetration_mm: 751.59
+max_com_descent_mm: 755.02
+time_of_max_com_descent_s: 0.66565
+final_com_descent_mm: 754.19
+landing_time_s: 0.66048
+final_cabin_vz: 0.0013
+max_buffer_stroke_mm: [0.31, 0.24, 0.34, 0.29]
+lander_kinetic_start_J: 7991.8
+lander_mechanical_start_J: 10351.5
+lander_mechanical_end_J: 1096.6
+buffer_crush_work_J: 0.0
+soil_dissipated_J: 9385.1
+soil_mechanical_gain_J: -130.9
+soil_damping_J: 3260.8
+soil_friction_J: 6124.4
+bond_breakage_J: 0.0
+boundary_absorbed_J: 0.0
+broken_bonds: 0
+max_particle_overlap_ratio_sampled: 0.086
+ledger_E0_J: 7991.8
+ledger_E1_J: 0.0
+ledger_E2_J: -1263.0
+ledger_E3_J: 0.0
+ledger_E4_J: 9254.9
+ledger_E4_measured_J: 9254.2
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: 7.919e-05
+max_ledger_closure: 7.919e-05
+final_closure: -4.834e-06
+max_closure: 4.834e-06
+steps: 17029
+wall_s: 15.2
+bed_wall_s: 0.2
+stopped: no (ran to the end)

@@ -1,0 +1,84 @@
+backend: cuda-double (NVIDIA H100 80GB HBM3, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: unbonded
+rolling_friction: 0.5
+rolling_model: elastic_plastic
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+particles: 220668
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.4046
+bulk_density: 815.6
+coordination: 5.102
+stage1_stroke_m: 0.100
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 0
+absorbing: false
+fidelity: rigid_with_buffers
+time_step_s: 5.87249e-05
+step_fraction: 0.0500
+first_contact_s: 0.00211
+peak_leg_force_kN: 58.316
+peak_leg_force_time_s: 0.02801
+peak_leg_fz_kN: [58.234, 50.795, 52.480, 49.991]
+peak_total_force_kN: 201.199
+strut_contacts: true
+peak_strut_force_kN: [0.798, 0.333, 0.555, 0.952]
+peak_total_strut_force_kN: 0.952
+max_strut_contact_count: 11
+peak_buffer_force_kN: [50.000, 42.230, 44.843, 41.691]
+max_pad_penetration_mm: [493.53, 472.62, 473.31, 500.90]
+mean_max_pad_penetration_mm: 485.09
+final_mean_pad_penetration_mm: 479.42
+max_com_descent_mm: 491.83
+time_of_max_com_descent_s: 0.16478
+final_com_descent_mm: 487.36
+landing_time_s: 0.16273
+final_cabin_vz: -0.0609
+max_buffer_stroke_mm: [1.02, 0.84, 0.90, 0.83]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 101237.4
+lander_mechanical_end_J: 29017.9
+buffer_crush_work_J: 0.8
+soil_dissipated_J: 70667.6
+soil_mechanical_gain_J: 1549.0
+soil_damping_J: 8804.0
+soil_friction_J: 46015.6
+bond_breakage_J: 0.0
+boundary_absorbed_J: 0.0
+broken_bonds: 0
+max_particle_overlap_ratio_sampled: 0.280
+ledger_E0_J: 57512.9
+ledger_E1_J: 7.5
+ledger_E2_J: -14718.2
+ledger_E3_J: 4.8
+ledger_E4_J: 72218.7
+ledger_E4_measured_J: 72216.6
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: 3.699e-05
+max_ledger_closure: 3.699e-05
+final_closure: -2.091e-06
+max_closure: 2.091e-06
+steps: 6812
+wall_s: 14.3
+bed_wall_s: 3.6
+stopped: no (ran to the end)

@@ -1,0 +1,84 @@
+backend: cuda-double (NVIDIA H100 80GB HBM3, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: unbonded
+rolling_friction: 0
+rolling_model: elastic_plastic
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+particles: 220668
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.4046
+bulk_density: 815.6
+coordination: 5.102
+stage1_stroke_m: 0.100
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 0
+absorbing: false
+fidelity: rigid_with_buffers
+time_step_s: 5.87249e-05
+step_fraction: 0.0500
+first_contact_s: 0.00211
+peak_leg_force_kN: 38.234
+peak_leg_force_time_s: 0.02519
+peak_leg_fz_kN: [37.513, 37.972, 32.859, 35.589]
+peak_total_force_kN: 128.409
+strut_contacts: true
+peak_strut_force_kN: [18.840, 18.537, 14.384, 15.050]
+peak_total_strut_force_kN: 62.903
+max_strut_contact_count: 221
+peak_buffer_force_kN: [33.365, 35.290, 30.646, 30.670]
+max_pad_penetration_mm: [1101.59, 1100.33, 1096.70, 1083.92]
+mean_max_pad_penetration_mm: 1095.63
+final_mean_pad_penetration_mm: 1091.69
+max_com_descent_mm: 1102.39
+time_of_max_com_descent_s: 0.38664
+final_com_descent_mm: 1098.84
+landing_time_s: 0.38459
+final_cabin_vz: -0.0254
+max_buffer_stroke_mm: [0.67, 0.71, 0.61, 0.61]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 101237.4
+lander_mechanical_end_J: 11005.0
+buffer_crush_work_J: 0.0
+soil_dissipated_J: 90498.5
+soil_mechanical_gain_J: -272.6
+soil_damping_J: 28159.6
+soil_friction_J: 62338.9
+bond_breakage_J: 0.0
+boundary_absorbed_J: 0.0
+broken_bonds: 0
+max_particle_overlap_ratio_sampled: 0.197
+ledger_E0_J: 57512.9
+ledger_E1_J: 2.7
+ledger_E2_J: -32723.3
+ledger_E3_J: 1.1
+ledger_E4_J: 90232.4
+ledger_E4_measured_J: 90226.0
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: 1.120e-04
+max_ledger_closure: 1.120e-04
+final_closure: -6.329e-06
+max_closure: 6.329e-06
+steps: 8515
+wall_s: 12.2
+bed_wall_s: 0.3
+stopped: no (ran to the end)

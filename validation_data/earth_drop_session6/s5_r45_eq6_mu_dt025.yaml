@@ -1,0 +1,84 @@
+backend: cuda-double (NVIDIA H100 80GB HBM3, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: unbonded
+rolling_friction: 0.5
+rolling_model: elastic_plastic
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+particles: 220668
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.4046
+bulk_density: 815.6
+coordination: 5.102
+stage1_stroke_m: 0.100
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 0
+absorbing: false
+fidelity: rigid_with_buffers
+time_step_s: 2.93624e-05
+step_fraction: 0.0250
+first_contact_s: 0.00211
+peak_leg_force_kN: 58.191
+peak_leg_force_time_s: 0.02807
+peak_leg_fz_kN: [58.111, 50.888, 52.565, 50.039]
+peak_total_force_kN: 201.169
+strut_contacts: true
+peak_strut_force_kN: [0.574, 0.588, 0.457, 0.799]
+peak_total_strut_force_kN: 0.916
+max_strut_contact_count: 9
+peak_buffer_force_kN: [50.000, 42.400, 44.570, 41.741]
+max_pad_penetration_mm: [487.40, 473.47, 487.37, 504.84]
+mean_max_pad_penetration_mm: 488.27
+final_mean_pad_penetration_mm: 479.36
+max_com_descent_mm: 496.38
+time_of_max_com_descent_s: 0.16860
+final_com_descent_mm: 487.00
+landing_time_s: 0.16648
+final_cabin_vz: -0.2156
+max_buffer_stroke_mm: [1.02, 0.85, 0.89, 0.83]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 101237.4
+lander_mechanical_end_J: 29085.3
+buffer_crush_work_J: 0.8
+soil_dissipated_J: 70626.8
+soil_mechanical_gain_J: 1524.0
+soil_damping_J: 8842.2
+soil_friction_J: 45782.7
+bond_breakage_J: 0.0
+boundary_absorbed_J: 0.0
+broken_bonds: 0
+max_particle_overlap_ratio_sampled: 0.280
+ledger_E0_J: 57512.9
+ledger_E1_J: 5.5
+ledger_E2_J: -14648.1
+ledger_E3_J: 4.1
+ledger_E4_J: 72151.3
+ledger_E4_measured_J: 72150.8
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: 9.694e-06
+max_ledger_closure: 9.719e-06
+final_closure: -5.480e-07
+max_closure: 5.494e-07
+steps: 13623
+wall_s: 16.1
+bed_wall_s: 0.3
+stopped: no (ran to the end)

@@ -1,0 +1,84 @@
+backend: cuda-double (NVIDIA H100 80GB HBM3, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: unbonded
+rolling_friction: 0.5
+rolling_model: elastic_plastic
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+particles: 220668
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.4046
+bulk_density: 815.6
+coordination: 5.102
+stage1_stroke_m: 0.100
+structures: 13
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: implicit
+threads: 16
+bonds: 0
+absorbing: false
+fidelity: flexible
+time_step_s: 5.87249e-05
+step_fraction: 0.0500
+first_contact_s: 0.00211
+peak_leg_force_kN: 58.324
+peak_leg_force_time_s: 0.03523
+peak_leg_fz_kN: [58.294, 49.292, 51.838, 50.835]
+peak_total_force_kN: 200.852
+strut_contacts: true
+peak_strut_force_kN: [0.823, 1.357, 0.757, 0.806]
+peak_total_strut_force_kN: 1.357
+max_strut_contact_count: 16
+peak_buffer_force_kN: [49.970, 41.769, 44.452, 42.819]
+max_pad_penetration_mm: [489.40, 478.40, 490.04, 505.50]
+mean_max_pad_penetration_mm: 490.84
+final_mean_pad_penetration_mm: 484.31
+max_com_descent_mm: 500.44
+time_of_max_com_descent_s: 0.17165
+final_com_descent_mm: 494.23
+landing_time_s: 0.16954
+final_cabin_vz: -0.1003
+max_buffer_stroke_mm: [1.00, 0.84, 0.89, 0.86]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 101237.4
+lander_mechanical_end_J: 28821.5
+buffer_crush_work_J: 0.0
+soil_dissipated_J: 70853.0
+soil_mechanical_gain_J: 1591.7
+soil_damping_J: 8957.2
+soil_friction_J: 45884.5
+bond_breakage_J: 0.0
+boundary_absorbed_J: 0.0
+broken_bonds: 0
+max_particle_overlap_ratio_sampled: 0.280
+ledger_E0_J: 57512.9
+ledger_E1_J: 38.9
+ledger_E2_J: -14884.8
+ledger_E3_J: 3.7
+ledger_E4_J: 72428.6
+ledger_E4_measured_J: 72444.7
+structure_strain_J: 31.07
+structure_kinetic_J: 29.74
+structure_damping_J: 0.00
+structure_frame_work_J: 73.52
+peak_structure_strain_J: 419.57
+time_of_peak_structure_strain_s: 0.07276
+final_ledger_closure: -2.793e-04
+max_ledger_closure: 2.793e-04
+final_closure: 1.579e-05
+max_closure: 1.579e-05
+steps: 6812
+wall_s: 27.1
+bed_wall_s: 0.3
+stopped: no (ran to the end)

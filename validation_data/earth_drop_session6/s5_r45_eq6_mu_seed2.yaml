@@ -1,0 +1,84 @@
+backend: cuda-double (NVIDIA H100 80GB HBM3, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: unbonded
+rolling_friction: 0.5
+rolling_model: elastic_plastic
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+particles: 221066
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.4046
+bulk_density: 815.7
+coordination: 5.103
+stage1_stroke_m: 0.100
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 0
+absorbing: false
+fidelity: rigid_with_buffers
+time_step_s: 5.87248e-05
+step_fraction: 0.0500
+first_contact_s: 0.00270
+peak_leg_force_kN: 58.099
+peak_leg_force_time_s: 0.02414
+peak_leg_fz_kN: [56.674, 53.776, 58.066, 56.511]
+peak_total_force_kN: 210.903
+strut_contacts: true
+peak_strut_force_kN: [0.871, 0.888, 1.261, 0.915]
+peak_total_strut_force_kN: 1.261
+max_strut_contact_count: 15
+peak_buffer_force_kN: [48.491, 46.564, 49.615, 46.982]
+max_pad_penetration_mm: [499.62, 540.38, 497.96, 472.17]
+mean_max_pad_penetration_mm: 502.53
+final_mean_pad_penetration_mm: 488.36
+max_com_descent_mm: 512.33
+time_of_max_com_descent_s: 0.17312
+final_com_descent_mm: 498.71
+landing_time_s: 0.17042
+final_cabin_vz: -0.1844
+max_buffer_stroke_mm: [0.97, 0.93, 0.99, 0.94]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 101413.8
+lander_mechanical_end_J: 28793.2
+buffer_crush_work_J: 0.0
+soil_dissipated_J: 71202.2
+soil_mechanical_gain_J: 1416.1
+soil_damping_J: 9383.9
+soil_friction_J: 45534.6
+bond_breakage_J: 0.0
+boundary_absorbed_J: 0.0
+broken_bonds: 0
+max_particle_overlap_ratio_sampled: 0.297
+ledger_E0_J: 57512.9
+ledger_E1_J: 5.1
+ledger_E2_J: -15116.3
+ledger_E3_J: 3.4
+ledger_E4_J: 72620.6
+ledger_E4_measured_J: 72618.4
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: 3.927e-05
+max_ledger_closure: 3.927e-05
+final_closure: -2.219e-06
+max_closure: 2.219e-06
+steps: 6812
+wall_s: 14.1
+bed_wall_s: 3.5
+stopped: no (ran to the end)

@@ -1,0 +1,84 @@
+backend: cuda-double (NVIDIA H100 80GB HBM3, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: unbonded
+rolling_friction: 0.5
+rolling_model: elastic_plastic
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+particles: 91143
+radius_mm: 60.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.4083
+bulk_density: 810.6
+coordination: 5.001
+stage1_stroke_m: 0.100
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 0
+absorbing: false
+fidelity: rigid_with_buffers
+time_step_s: 7.82999e-05
+step_fraction: 0.0500
+first_contact_s: 0.00329
+peak_leg_force_kN: 64.367
+peak_leg_force_time_s: 0.02466
+peak_leg_fz_kN: [61.535, 57.541, 59.624, 64.287]
+peak_total_force_kN: 227.479
+strut_contacts: true
+peak_strut_force_kN: [1.964, 0.221, 0.269, 1.196]
+peak_total_strut_force_kN: 1.964
+max_strut_contact_count: 4
+peak_buffer_force_kN: [50.000, 50.000, 48.069, 50.000]
+max_pad_penetration_mm: [472.34, 446.90, 378.40, 436.44]
+mean_max_pad_penetration_mm: 433.52
+final_mean_pad_penetration_mm: 427.31
+max_com_descent_mm: 433.38
+time_of_max_com_descent_s: 0.40003
+final_com_descent_mm: 433.38
+landing_time_s: 0.14478
+final_cabin_vz: -0.0413
+max_buffer_stroke_mm: [1.08, 1.15, 0.96, 5.89]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 100864.6
+lander_mechanical_end_J: 30018.1
+buffer_crush_work_J: 256.1
+soil_dissipated_J: 69313.7
+soil_mechanical_gain_J: 1275.1
+soil_damping_J: 10344.3
+soil_friction_J: 43308.3
+bond_breakage_J: 0.0
+boundary_absorbed_J: 0.0
+broken_bonds: 0
+max_particle_overlap_ratio_sampled: 0.263
+ledger_E0_J: 57512.9
+ledger_E1_J: 4.6
+ledger_E2_J: -13343.3
+ledger_E3_J: 261.2
+ledger_E4_J: 70590.4
+ledger_E4_measured_J: 70588.9
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: 2.616e-05
+max_ledger_closure: 2.661e-05
+final_closure: -1.498e-06
+max_closure: 1.524e-06
+steps: 5109
+wall_s: 5.9
+bed_wall_s: 1.3
+stopped: no (ran to the end)
