@@ -11,14 +11,18 @@ set(TOUCHDOWN_CUDA_STEP_MIN_BLOCKS 3 CACHE STRING
 
 add_library(touchdown_cuda_core STATIC
   src/bond_setup.cpp
+  src/clump_setup.cpp
   src/engine.cpp
   src/host_executor.cpp
   src/scene_checks.cpp)
 target_include_directories(touchdown_cuda_core
   PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# touchdown_cpu_dem: the union mass properties of clump templates (clump_mass_properties.hpp, a
+# public header of the reference), so that both backends integrate the same bodies.
 target_link_libraries(touchdown_cuda_core
-  PUBLIC touchdown_interface PRIVATE touchdown_warnings touchdown_dem_setup fmt::fmt)
+  PUBLIC touchdown_interface
+  PRIVATE touchdown_warnings touchdown_dem_setup touchdown_cpu_dem fmt::fmt)
 # PUBLIC: the host side and the kernels must agree on the block size.
 target_compile_definitions(touchdown_cuda_core PUBLIC
   TOUCHDOWN_CUDA_BLOCK_SIZE=${TOUCHDOWN_CUDA_BLOCK_SIZE})

@@ -24,7 +24,7 @@ namespace {
 __global__ void __launch_bounds__(kBlockSize)
     reduce_kernel(const RunConstants c, const double* accumulated, const double* instant,
                   const double* plane_force, double* out) {
-  const std::uint32_t blocks = c.block_count;
+  const std::uint32_t blocks = summed_block_count(c);  // the particles', then the clumps'
   for (int q = 0; q < kAccumulatedTermCount; ++q) {
     const bool is_max = is_max_term_accumulated(q);
     double v[1] = {is_max ? 0.0 : 0.0};
@@ -56,7 +56,7 @@ __global__ void __launch_bounds__(kBlockSize)
   const int plane_terms = 3 * c.plane_count;
   for (int q = 0; q < plane_terms; ++q) {
     double v[1] = {0.0};
-    for (std::uint32_t b = threadIdx.x; b < blocks; b += kBlockSize) {
+    for (std::uint32_t b = threadIdx.x; b < c.block_count; b += kBlockSize) {
       v[0] += plane_force[static_cast<std::size_t>(b) * static_cast<std::size_t>(plane_terms) + q];
     }
     block_reduce<1, -1>(v);
@@ -184,6 +184,7 @@ class DeviceExecutor final : public Executor<Real> {
     if (a_.constants.capsules.count != 0) launch_capsules<Real>(a_, 0.0, stream_);
     if (a_.constants.bonds.count != 0u) launch_bonds<Real>(a_, 0.0, stream_);
     launch_step<Real>(StepMode::initial, a_, stream_);
+    launch_clumps<Real>(StepMode::initial, a_, stream_);
   }
 
   void steps(std::int64_t fused_steps, bool with_drift, bool with_final) override {
@@ -221,6 +222,7 @@ class DeviceExecutor final : public Executor<Real> {
     };
     if (with_drift) {
       launch_step<Real>(StepMode::drift, a_, stream_);
+      launch_clumps<Real>(StepMode::drift, a_, stream_);
       after_update();
     }
     const bool with_bonds = a_.constants.bonds.count != 0u;
@@ -232,6 +234,7 @@ class DeviceExecutor final : public Executor<Real> {
       if (with_capsules) launch_capsules<Real>(a_, dt, stream_);
       if (with_bonds) launch_bonds<Real>(a_, dt, stream_);
       launch_step<Real>(StepMode::fused, a_, stream_);
+      launch_clumps<Real>(StepMode::fused, a_, stream_);
       after_update();
     }
     if (with_final) {
@@ -239,6 +242,7 @@ class DeviceExecutor final : public Executor<Real> {
       if (with_capsules) launch_capsules<Real>(a_, dt, stream_);
       if (with_bonds) launch_bonds<Real>(a_, dt, stream_);
       launch_step<Real>(StepMode::final_kick, a_, stream_);
+      launch_clumps<Real>(StepMode::final_kick, a_, stream_);
     }
   }
 
@@ -259,8 +263,10 @@ class DeviceExecutor final : public Executor<Real> {
         cudaGraphConditionalHandle none{};
         int use_handle = 0;
         void* args[] = {&a_, &none, &use_handle};
-        add_kernel(g, step_kernel_function<Real>(StepMode::final_kick, a_.constants), add_bond_node(g, nullptr),
-                   a_.constants.block_count, kBlockSize, args);
+        const cudaGraphNode_t step =
+            add_kernel(g, step_kernel_function<Real>(StepMode::final_kick, a_.constants),
+                       add_bond_node(g, nullptr), a_.constants.block_count, kBlockSize, args);
+        add_clump_node(g, StepMode::final_kick, step, args);
       });
     }
   }
@@ -356,15 +362,26 @@ class DeviceExecutor final : public Executor<Real> {
                       kBlockSize, args);
   }
 
-  /// Appends [meshes] -> [bonds] -> [step] -> [IF: rebuild] after `after`; returns the IF node.
+  /// Appends the clump kernel of `mode` after `after` when the scene has clumps (it then takes
+  /// the step's decision: `args` are the step kernel's); returns the node the next must follow.
+  cudaGraphNode_t add_clump_node(cudaGraph_t g, StepMode mode, cudaGraphNode_t after, void** args) {
+    if (a_.constants.clumps.count == 0u) return after;
+    return add_kernel(g, clump_kernel_function<Real>(mode), after, a_.constants.clumps.block_count,
+                      kBlockSize, args);
+  }
+  /// Appends [meshes] -> [bonds] -> [step] -> [clumps] -> [IF: rebuild] after `after`; returns
+  /// the IF node.
   cudaGraphNode_t record_step(cudaGraph_t g, StepMode mode, cudaGraphNode_t after) {
     if (mode != StepMode::drift) after = add_bond_node(g, after);
     cudaGraphConditionalHandle handle{};
     TD_CUDA(cudaGraphConditionalHandleCreate(&handle, g, 0, 0));
     int use_handle = 1;
     void* args[] = {&a_, &handle, &use_handle};
-    const cudaGraphNode_t step = add_kernel(g, step_kernel_function<Real>(mode, a_.constants), after,
-                                            a_.constants.block_count, kBlockSize, args);
+    const cudaGraphNode_t step =
+        add_clump_node(g, mode,
+                       add_kernel(g, step_kernel_function<Real>(mode, a_.constants), after,
+                                  a_.constants.block_count, kBlockSize, args),
+                       args);
     cudaGraphNodeParams params{};
     params.type = cudaGraphNodeTypeConditional;
     params.conditional.handle = handle;

@@ -16,6 +16,13 @@ const void* step_kernel_function(StepMode mode, const RunConstants& c);
 template <typename Real>
 void launch_step(StepMode mode, const KernelArguments<Real>& a, cudaStream_t stream);
 
+/// The clump kernel of a step mode (clump_body.hpp; one thread per clump, after the step kernel,
+/// taking the step's decision), for graph nodes, and a plain launch (nothing without clumps).
+template <typename Real>
+const void* clump_kernel_function(StepMode mode);
+template <typename Real>
+void launch_clumps(StepMode mode, const KernelArguments<Real>& a, cudaStream_t stream);
+
 /// The per-bond kernel (bond_body.hpp; one thread per bond), for graph nodes, and a plain launch.
 template <typename Real>
 const void* bond_kernel_function();

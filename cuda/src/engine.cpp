@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "bond_setup.hpp"
+#include "clump_setup.hpp"
 #include "neighbour_body.hpp"
 #include "scene_checks.hpp"
 #include "step_body.hpp"
@@ -73,6 +74,7 @@ class Engine final : public EngineBase {
                           const std::vector<Vec3>& velocities,
                           const std::vector<Vec3>& angular_velocities) override;
   std::vector<CapsuleContactForce> capsule_contacts() const override;
+  std::vector<Clump> read_clumps() const override;
   std::size_t device_bytes() const override { return executor_->bytes_allocated(); }
   int neighbour_capacity() const override { return static_cast<int>(constants_.capacity); }
 
@@ -196,6 +198,7 @@ class Engine final : public EngineBase {
   std::int64_t step_ = 0;
   std::int64_t rebuilds_at_setup_ = 0;
   double initial_rates_[5] = {0.0, 0.0, 0.0, 0.0, 0.0};  ///< R_0 of the trapezoidal works
+  HostClumps clumps_;  ///< rigid clumps (clump_setup.hpp); empty without them
   std::vector<Bond> bond_pairs_;                            ///< i < j, ascending
   std::vector<ParallelBondProperties> bond_properties_;
   struct HostMesh {
@@ -256,6 +259,15 @@ Engine<Real>::Engine(const Scene& input, const BackendOptions& options, const Cu
                      std::unique_ptr<Executor<Real>> executor)
     : scene_(checked_scene(input)), tuning_(tuning), executor_(std::move(executor)) {
   (void)options;
+  if (std::is_same_v<Real, float> && !scene_.clumps.bodies.empty()) {
+    // The clump kernel is double in both modes, but the mixed mode's bounds with clumps are not
+    // measured yet (docs/theory/cuda.md, "Clumps").
+    throw BackendUnavailableError(fmt::format(
+        "the CUDA backend runs rigid clumps (clumps.bodies: {}) in double precision only; the "
+        "mixed mode refuses them: set precision double (BackendOptions::precision, "
+        "--precision double)",
+        scene_.clumps.bodies.size()));
+  }
   const Scene& scene = scene_;
   const std::size_t n = scene.particles.size();
   RunConstants& c = constants_;
@@ -344,6 +356,37 @@ Engine<Real>::Engine(const Scene& input, const BackendOptions& options, const Cu
     angular[i] = to_real4<Real>(p.angular_velocity[i]);
     material[i] = {p.material[i], static_cast<std::int32_t>(i)};
   }
+  // Clumps (the reference's set_up_clumps): members carry their clump's mass, 1 / mass and the
+  // first inverse principal moment (the contacts' effective mass, the stable-step estimate), and
+  // start at the rigid placement of their clump.
+  clumps_ = make_host_clumps(scene);
+  for (const DeviceClumpBody& body : clumps_.bodies) {
+    for (std::int32_t m = 0; m < body.count; ++m) {
+      const auto i = static_cast<std::size_t>(body.first + m);
+      mass[i] = {body.mass, body.inverse_mass, body.inverse_moments.x, 0.0};
+      const PlacedMember placed = place_member(body, clumps_.body_offset[i]);
+      position[i] = {placed.position.x, placed.position.y, placed.position.z, p.radius[i]};
+      velocity[i] = to_real4<Real>(placed.velocity);
+      angular[i] = to_real4<Real>(placed.angular_velocity);
+    }
+  }
+  if (!clumps_.empty()) {
+    DeviceClumps& d = c.clumps;
+    d.count = static_cast<std::uint32_t>(clumps_.bodies.size());
+    d.block_count = (d.count + kBlockSize - 1) / kBlockSize;
+    d.bodies = allocate<DeviceClumpBody>(d.count);
+    auto* clump_of = allocate<std::int32_t>(n);
+    auto* body_offset = allocate<Vec3>(n);
+    d.arm = allocate<Vec3>(n);
+    d.loads = allocate<DeviceMemberLoads>(n);
+    executor_->upload(d.bodies, clumps_.bodies.data(), d.count * sizeof(DeviceClumpBody));
+    executor_->upload(clump_of, clumps_.clump_of.data(), n * sizeof(std::int32_t));
+    executor_->upload(body_offset, clumps_.body_offset.data(), n * sizeof(Vec3));
+    executor_->upload(d.arm, clumps_.arm.data(), n * sizeof(Vec3));
+    executor_->fill_bytes(d.loads, 0, n * sizeof(DeviceMemberLoads));
+    d.clump_of = clump_of;
+    d.body_offset = body_offset;
+  }
   for (auto& s : a_.state) {
     s.position_radius = allocate<Double4>(n);
     s.velocity = allocate<Real4<Real>>(n);
@@ -362,8 +405,8 @@ Engine<Real>::Engine(const Scene& input, const BackendOptions& options, const Cu
   a_.force = allocate<Double4>(n);
   a_.torque = allocate<Double4>(n);
   a_.control = allocate<DeviceControl>(1);
-  a_.accumulated = allocate<double>(c.block_count * kAccumulatedTermCount);
-  a_.instant = allocate<double>(c.block_count * kInstantTermCount);
+  a_.accumulated = allocate<double>(summed_block_count(c) * kAccumulatedTermCount);
+  a_.instant = allocate<double>(summed_block_count(c) * kInstantTermCount);
   a_.plane_force = allocate<double>(c.block_count * 3 * planes.size());
   a_.pending_offset = allocate<double>(c.block_count);
   a_.cell_key = allocate<std::uint32_t>(n);
@@ -382,8 +425,9 @@ Engine<Real>::Engine(const Scene& input, const BackendOptions& options, const Cu
   for (const auto& o : a_.list) executor_->fill_bytes(o.count, 0, n * sizeof(std::uint32_t));
   executor_->fill_bytes(a_.force, 0, n * sizeof(Double4));
   executor_->fill_bytes(a_.torque, 0, n * sizeof(Double4));
-  executor_->fill_bytes(a_.accumulated, 0, c.block_count * kAccumulatedTermCount * sizeof(double));
-  executor_->fill_bytes(a_.instant, 0, c.block_count * kInstantTermCount * sizeof(double));
+  executor_->fill_bytes(a_.accumulated, 0,
+                        summed_block_count(c) * kAccumulatedTermCount * sizeof(double));
+  executor_->fill_bytes(a_.instant, 0, summed_block_count(c) * kInstantTermCount * sizeof(double));
   executor_->fill_bytes(a_.plane_force, 0, c.block_count * 3 * planes.size() * sizeof(double));
   write_control(DeviceControl{});
   executor_->bind(a_);
@@ -1704,6 +1748,14 @@ ParticleSnapshot Engine<Real>::read_particles() const {
     snapshot.torque[i] = {torque[k].x, torque[k].y, torque[k].z};
   }
   return snapshot;
+}
+
+template <typename Real>
+std::vector<Clump> Engine<Real>::read_clumps() const {
+  if (clumps_.empty()) return {};
+  std::vector<DeviceClumpBody> now(clumps_.bodies.size());
+  executor_->download(now.data(), constants_.clumps.bodies, now.size() * sizeof(DeviceClumpBody));
+  return clumps_as_scene(clumps_, now);
 }
 
 template <typename Real>

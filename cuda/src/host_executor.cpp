@@ -11,6 +11,7 @@
 
 #include "bond_body.hpp"
 #include "capsule_body.hpp"
+#include "clump_body.hpp"
 #include "executor.hpp"
 #include "mesh_body.hpp"
 #include "neighbour_body.hpp"
@@ -105,20 +106,24 @@ class HostExecutor final : public Executor<Real> {
 
   void initial_evaluation() override {
     evaluate<StepMode::initial>();
+    evaluate_clumps<StepMode::initial>();
     finish_evaluation(*a_.control);
   }
 
   void steps(std::int64_t fused_steps, bool with_drift, bool with_final) override {
     if (with_drift) {
       evaluate<StepMode::drift>();
+      evaluate_clumps<StepMode::drift>();
       after_position_update();
     }
     for (std::int64_t s = 0; s < fused_steps; ++s) {
       evaluate<StepMode::fused>();
+      evaluate_clumps<StepMode::fused>();
       after_position_update();
     }
     if (with_final) {
       evaluate<StepMode::final_kick>();
+      evaluate_clumps<StepMode::final_kick>();
       finish_evaluation(*a_.control);
     }
   }
@@ -127,7 +132,7 @@ class HostExecutor final : public Executor<Real> {
     const RunConstants& c = a_.constants;
     const std::size_t total = reduced_size(c.plane_count);
     std::fill(out, out + total, 0.0);
-    for (std::uint32_t b = 0; b < c.block_count; ++b) {
+    for (std::uint32_t b = 0; b < summed_block_count(c); ++b) {  // particles', then clumps'
       for (int t = 0; t < kAccumulatedTermCount; ++t) {
         const double v = a_.accumulated[b * kAccumulatedTermCount + t];
         out[t] = is_max_term_accumulated(t) ? std::max(out[t], v) : out[t] + v;
@@ -137,7 +142,7 @@ class HostExecutor final : public Executor<Real> {
         double& o = out[kAccumulatedTermCount + t];
         o = is_max_term_instant(t) ? std::max(o, v) : o + v;
       }
-      for (int p = 0; p < 3 * c.plane_count; ++p) {
+      for (int p = 0; p < 3 * c.plane_count && b < c.block_count; ++p) {
         out[kAccumulatedTermCount + kInstantTermCount + p] +=
             a_.plane_force[b * 3 * static_cast<std::uint32_t>(c.plane_count) + p];
       }
@@ -223,6 +228,50 @@ class HostExecutor final : public Executor<Real> {
             o[0] = plane_force[p].x;
             o[1] = plane_force[p].y;
             o[2] = plane_force[p].z;
+          }
+        }
+      }
+    }
+  }
+
+  /// The clump kernel (clump_body.hpp): every clump once, after the step kernel of the same
+  /// mode; its partial sums in the blocks after the particles'.
+  template <StepMode kMode>
+  void evaluate_clumps() {
+    DeviceControl& control = *a_.control;
+    const RunConstants& c = a_.constants;
+    if (c.clumps.count == 0u || control.halt_reason != kHaltNone) return;
+    const std::uint32_t parity = control.state_parity;
+    const std::uint32_t list_parity = control.list_parity;
+    const std::int64_t step = control.step;
+    for (std::uint32_t b = 0; b < c.clumps.block_count; ++b) {
+      double accumulated[kAccumulatedTermCount] = {};
+      double instant[kInstantTermCount] = {};
+      const std::uint32_t first = b * static_cast<std::uint32_t>(kBlockSize);
+      const std::uint32_t last =
+          std::min(c.clumps.count, first + static_cast<std::uint32_t>(kBlockSize));
+      for (std::uint32_t q = first; q < last; ++q) {
+        ThreadTerms t;
+        step_clump<Real, kMode>(a_, parity, list_parity, step, q, t);
+        if (t.rebuild) control.rebuild_requested = 1u;
+        if (t.blow_up != ~0ull) {
+          control.blow_up_key = std::min(control.blow_up_key, t.blow_up);
+          control.halt_reason = kHaltBlowUp;
+        }
+        for (int term = 0; term < kAccumulatedTermCount; ++term) {
+          accumulated[term] += t.accumulated[term];
+        }
+        for (int term = 0; term < kInstantTermCount; ++term) instant[term] += t.instant[term];
+      }
+      const std::size_t block = c.block_count + b;
+      if constexpr (kMode != StepMode::drift) {
+        for (int term = 0; term < kAccumulatedTermCount; ++term) {
+          double& o = a_.accumulated[block * kAccumulatedTermCount + term];
+          o = is_max_term_accumulated(term) ? std::max(o, accumulated[term]) : o + accumulated[term];
+        }
+        if constexpr (kMode != StepMode::fused) {
+          for (int term = 0; term < kInstantTermCount; ++term) {
+            a_.instant[block * kInstantTermCount + term] = instant[term];
           }
         }
       }

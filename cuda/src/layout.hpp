@@ -271,6 +271,46 @@ struct DeviceCapsules {
   std::uint32_t* near = nullptr;
 };
 
+/// One rigid clump on the device (docs/theory/cuda.md, "Clumps"): the CPU reference's ClumpBody
+/// (reference_cpu/dem/clump_motion.cpp) in double in both modes, owned by one thread of the clump
+/// kernel. Its members are the particles of identity first .. first + count - 1.
+struct DeviceClumpBody {
+  Vec3 position;          ///< centre of mass, m
+  double orientation[4];  ///< body (principal) frame -> space: w, x, y, z
+  Vec3 velocity;          ///< of the centre of mass, m/s
+  Vec3 angular_momentum;  ///< space frame, about the centre of mass, kg m^2/s
+  Vec3 force;             ///< of the last force evaluation, gravity included, N
+  Vec3 torque;            ///< about the centre of mass, N m
+  Vec3 inverse_moments;   ///< 1 / principal moments, 1/(kg m^2)
+  double mass = 0.0;
+  double inverse_mass = 0.0;
+  std::int32_t first = 0;
+  std::int32_t count = 0;
+};
+
+/// A member's loads from the gather (the reference's MemberLoads), held for its clump's kick.
+struct DeviceMemberLoads {
+  Vec3 force;   ///< contact forces on the member (no gravity: it acts on the clump), N
+  Vec3 torque;  ///< about the member's centre, N m
+  Vec3 damping_force;
+  Vec3 tangential_force;
+  Vec3 tangential_torque;
+  Vec3 rolling_torque;
+};
+
+/// The clumps (all null and 0 without them). The per-particle arrays are indexed by identity, so
+/// the re-sort of a rebuild leaves them in place; a clump finds its members' sorted places
+/// through OrderedBuffer::sorted_of_identity.
+struct DeviceClumps {
+  std::uint32_t count = 0;
+  std::uint32_t block_count = 0;  ///< blocks of kBlockSize clumps (their partial sums)
+  DeviceClumpBody* bodies = nullptr;
+  const std::int32_t* clump_of = nullptr;  ///< [n] the particle's clump, -1 for a free sphere
+  const Vec3* body_offset = nullptr;       ///< [n] member centre in the body frame, m
+  Vec3* arm = nullptr;                     ///< [n] R b: member centre minus the clump's, m
+  DeviceMemberLoads* loads = nullptr;      ///< [n]
+};
+
 /// Cell grid of the neighbour search, computed on the device at each rebuild.
 struct GridParameters {
   double origin[3];
@@ -384,6 +424,7 @@ struct RunConstants {
   DeviceAbsorbing absorbing;
   DeviceMeshes meshes;
   DeviceCapsules capsules;
+  DeviceClumps clumps;
 };
 
 /// Quantities summed per block over all steps since the start, in this order. The works follow
@@ -416,6 +457,11 @@ constexpr int kBoundaryDampingRate = 12;
 constexpr int kRollingElastic = 13;  ///< |M_r|^2 / (2 k_r) of the elastic-plastic rolling springs
 constexpr int kInstantTermCount = 14;
 
+/// Blocks of partial sums: the particles' blocks, then the clumps' (layout of KernelArguments).
+TD_HOST_DEVICE TD_INLINE std::uint32_t summed_block_count(const RunConstants& c) {
+  return c.block_count + c.clumps.block_count;
+}
+
 constexpr bool is_max_term_accumulated(int term) { return term == kMaxFrequencySquared; }
 constexpr bool is_max_term_instant(int term) { return term == kMaxOverlapFraction; }
 
@@ -429,8 +475,10 @@ struct KernelArguments {
   Double4* force = nullptr;   ///< N, of the last force evaluation (read by the next drift)
   Double4* torque = nullptr;  ///< N m
   DeviceControl* control = nullptr;
-  double* accumulated = nullptr;  ///< [block_count * kAccumulatedTermCount]
-  double* instant = nullptr;      ///< [block_count * kInstantTermCount]
+  /// [(block_count + clumps.block_count) * kAccumulatedTermCount]: the particle blocks, then
+  /// the clump blocks (summed_block_count)
+  double* accumulated = nullptr;
+  double* instant = nullptr;  ///< [(block_count + clumps.block_count) * kInstantTermCount]
   double* plane_force = nullptr;  ///< [block_count * 3 * plane_count]
   /// [block_count] potential offsets of the wraps of the rebuild in progress, committed to
   /// `accumulated` only when the build succeeds (a build that overflows is redone).

@@ -190,6 +190,8 @@ TD_HOST_DEVICE TD_INLINE std::uint32_t build_row(const KernelArguments<Real>& a,
   const Double4 me = s.position_radius[k];
   const Vec3 x = position_of(me);
   const std::int32_t identity = row.material_id[k].y;
+  // Members of one clump never interact (the reference leaves their pairs out of its list).
+  const std::int32_t own_clump = c.clumps.count != 0u ? c.clumps.clump_of[identity] : -1;
   std::uint32_t found = 0;
 
   const std::int32_t cx = cell_coordinate(x.x, 0, g);
@@ -214,6 +216,7 @@ TD_HOST_DEVICE TD_INLINE std::uint32_t build_row(const KernelArguments<Real>& a,
           const Vec3 d = separation(x, position_of(other), c);
           const double reach = me.w + other.w + c.skin;
           if (!(squared_norm(d) < reach * reach)) continue;
+          if (own_clump >= 0 && c.clumps.clump_of[row.material_id[j].y] == own_clump) continue;
           if (found < capacity) {
             // Insertion into the sorted row (rows are short: a few to a few tens of entries).
             const std::uint32_t key_j = row_key(identity, row.material_id[j].y);

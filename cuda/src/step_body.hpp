@@ -88,6 +88,12 @@ TD_HOST_DEVICE TD_INLINE bool is_finite(Vec3 v) {
   return is_finite(v.x) && is_finite(v.y) && is_finite(v.z);
 }
 
+/// Whether particle `identity` is a member of a rigid clump (then the clump kernel kicks and
+/// moves it: clump_body.hpp).
+TD_HOST_DEVICE TD_INLINE bool is_clump_member(const RunConstants& c, std::int32_t identity) {
+  return c.clumps.count != 0u && c.clumps.clump_of[identity] >= 0;
+}
+
 /// The periodic image of a separation closest to zero along one axis (the reference's rule: the
 /// image code is -1 above half a box length, +1 below minus half).
 TD_HOST_DEVICE TD_INLINE double minimum_image(double separation, double length) {
@@ -380,7 +386,8 @@ TD_HOST_DEVICE TD_INLINE Gathered<Real> gather_contacts(const KernelArguments<Re
   const Real mass_i = static_cast<Real>(me.mass);
   const Real max_overlap_fraction = static_cast<Real>(c.max_overlap_fraction);
   Gathered<Real> g;
-  const Vec3 weight = me.mass * c.gravity;
+  // A clump member's gravity acts on its clump, at the centre of mass (clump_body.hpp).
+  const Vec3 weight = kExtras && is_clump_member(c, me.identity) ? Vec3{} : me.mass * c.gravity;
   const std::uint32_t entries = list.count[k];
   const double time = step_time(c, step);
   // The next entry's index is loaded one iteration ahead, so that the loads of the partner's
@@ -707,11 +714,48 @@ TD_HOST_DEVICE TD_INLINE void drift_particle(const KernelArguments<Real>& a,
   }
 }
 
-/// Whether the scene has bonds, absorbing planes, meshes, capsule chains or the elastic-plastic
-/// rolling history (the step kernels' kExtras).
+/// Whether the scene has bonds, absorbing planes, meshes, capsule chains, the elastic-plastic
+/// rolling history or clumps (the step kernels' kExtras).
 TD_HOST_DEVICE TD_INLINE bool has_extras(const RunConstants& c) {
   return c.bonds.count != 0u || c.absorbing.entry_count != 0u || c.meshes.count != 0 ||
-         c.capsules.count != 0 || c.rolling_history_enabled != 0;
+         c.capsules.count != 0 || c.rolling_history_enabled != 0 || c.clumps.count != 0u;
+}
+
+/// A clump member's share after its gather: its loads for the clump kernel, its wall power terms
+/// (the particle terms follow in the clump kernel with the rigid velocities), and in a final or
+/// initial evaluation its force and torque records and its position carried to the other buffer
+/// (its velocities come from the clump kernel). Its kinetic and potential energy are its clump's.
+template <typename Real, StepMode kMode>
+TD_HOST_DEVICE TD_INLINE void store_member_loads(const KernelArguments<Real>& a,
+                                                 const ParticleBuffer<Real>& out, std::uint32_t k,
+                                                 const ParticleView<Real>& me,
+                                                 const ParticleBuffer<Real>& s,
+                                                 const Gathered<Real>& g, ThreadTerms& t) {
+  const RunConstants& c = a.constants;
+  c.clumps.loads[me.identity] = {g.force,
+                                 g.torque,
+                                 widen(g.damping_force),
+                                 widen(g.tangential_force),
+                                 widen(g.tangential_torque),
+                                 widen(g.rolling_torque)};
+  const double rolling_rate = c.capsules.count != 0 ? g.wall_rolling_rate : 0.0;
+  if constexpr (kMode != StepMode::initial) {
+    t.accumulated[kNormalDampingRateSum] = g.wall_normal_damping_rate;
+    t.accumulated[kTangentialRateSum] = g.wall_tangential_rate;
+    t.accumulated[kRollingRateSum] = rolling_rate;
+    t.accumulated[kWallPowerSum] = g.wall_power;
+  } else {
+    t.accumulated[kTangentialDampingWork] = 0.0;  // the history advanced by 0: no work
+  }
+  if constexpr (kMode != StepMode::fused) {
+    out.position_radius[k] = s.position_radius[k];
+    a.force[k] = {g.force.x, g.force.y, g.force.z, 0.0};
+    a.torque[k] = {g.torque.x, g.torque.y, g.torque.z, 0.0};
+    t.instant[kNormalDampingRate] = g.wall_normal_damping_rate;
+    t.instant[kTangentialRate] = g.wall_tangential_rate;
+    t.instant[kRollingRate] = rolling_rate;
+    t.instant[kWallPower] = g.wall_power;
+  }
 }
 
 /// One particle's share of a step in the given mode. Reads state[parity], writes
@@ -726,7 +770,10 @@ TD_HOST_DEVICE TD_INLINE void step_particle(const KernelArguments<Real>& a, std:
   const OrderedBuffer<Real>& list = a.list[list_parity];
   const ParticleView<Real> me = load_particle(s, list, k);
 
+  // A clump member is kicked and moved with its clump (clump_body.hpp): here only its contacts.
+  const bool member = kExtras && is_clump_member(c, me.identity);
   if constexpr (kMode == StepMode::drift) {
+    if (member) return;
     const Double4 f = a.force[k];
     const Double4 m = a.torque[k];
     drift_particle(a, out, k, me, widen(me.velocity), widen(me.angular_velocity),
@@ -738,6 +785,10 @@ TD_HOST_DEVICE TD_INLINE void step_particle(const KernelArguments<Real>& a, std:
     const double half_step = kInitial ? 0.0 : c.half_time_step;
     const Gathered<Real> g =
         gather_contacts<Real, kRecord, kExtras>(a, s, list, k, me, step, history_dt, t);
+    if (member) {
+      store_member_loads<Real, kMode>(a, out, k, me, s, g, t);
+      return;
+    }
     const Vec3 v = widen(me.velocity) + (half_step * me.inverse_mass) * g.force;
     const Vec3 w = widen(me.angular_velocity) + (half_step * me.inverse_inertia) * g.torque;
     if (!is_finite(g.force) || !is_finite(g.torque) || !is_finite(v) || !is_finite(w)) {

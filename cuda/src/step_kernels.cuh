@@ -7,6 +7,7 @@
 
 #include "bond_body.hpp"
 #include "capsule_body.hpp"
+#include "clump_body.hpp"
 #include "device_common.cuh"
 #include "device_launch.hpp"
 #include "mesh_body.hpp"
@@ -102,6 +103,60 @@ __global__ void __launch_bounds__(kBlockSize, step_min_blocks<Real, kMode>())
       }
     }
   }
+  // With clumps the clump kernel, which runs next, takes the decision (clump_kernel).
+  if (last_block_done(control) && threadIdx.x == 0 && a.constants.clumps.count == 0u) {
+    if constexpr (kMode == StepMode::drift || kMode == StepMode::fused) {
+      const bool rebuild = decide_after_position_update(*control, a.constants);
+      if (use_handle != 0) cudaGraphSetConditional(handle, rebuild ? 1u : 0u);
+    } else {
+      finish_evaluation(*control);
+    }
+  }
+}
+
+/// One thread per rigid clump (clump_body.hpp), after the step kernel of the same mode: the
+/// member loads summed, the kicks, the rotation and the members placed; the block's partial sums
+/// in the blocks after the particles' (summed_block_count). The last block takes the step's
+/// decision in the step kernel's place.
+template <typename Real, StepMode kMode>
+__global__ void __launch_bounds__(kBlockSize)
+    clump_kernel(const KernelArguments<Real> a, cudaGraphConditionalHandle handle, int use_handle) {
+  DeviceControl* control = a.control;
+  if (!block_halted(control)) {
+    const std::uint32_t parity = control->state_parity;
+    const std::uint32_t list_parity = control->list_parity;
+    const std::int64_t step = control->step;
+    const std::uint32_t q = blockIdx.x * kBlockSize + threadIdx.x;
+    ThreadTerms t;
+    if (q < a.constants.clumps.count) step_clump<Real, kMode>(a, parity, list_parity, step, q, t);
+    if (__syncthreads_or(t.rebuild ? 1 : 0) != 0 && threadIdx.x == 0) {
+      control->rebuild_requested = 1u;
+    }
+    if (t.blow_up != ~0ull) {
+      atomicMin(&control->blow_up_key, t.blow_up);
+      atomicExch(&control->halt_reason, static_cast<std::uint32_t>(kHaltBlowUp));
+    }
+    if constexpr (kMode != StepMode::drift) {
+      const std::size_t b = a.constants.block_count + blockIdx.x;
+      block_reduce<kAccumulatedTermCount, kMaxFrequencySquared>(t.accumulated);
+      if (threadIdx.x == 0) {
+        double* o = a.accumulated + b * kAccumulatedTermCount;
+#pragma unroll
+        for (int r = 0; r < kAccumulatedTermCount; ++r) {
+          o[r] =
+              is_max_term_accumulated(r) ? fmax(o[r], t.accumulated[r]) : o[r] + t.accumulated[r];
+        }
+      }
+      if constexpr (kMode != StepMode::fused) {
+        block_reduce<kInstantTermCount, kMaxOverlapFraction>(t.instant);
+        if (threadIdx.x == 0) {
+          double* o = a.instant + b * kInstantTermCount;
+#pragma unroll
+          for (int r = 0; r < kInstantTermCount; ++r) o[r] = t.instant[r];
+        }
+      }
+    }
+  }
   if (last_block_done(control) && threadIdx.x == 0) {
     if constexpr (kMode == StepMode::drift || kMode == StepMode::fused) {
       const bool rebuild = decide_after_position_update(*control, a.constants);
@@ -110,6 +165,44 @@ __global__ void __launch_bounds__(kBlockSize, step_min_blocks<Real, kMode>())
       finish_evaluation(*control);
     }
   }
+}
+
+template <typename Real>
+const void* clump_kernel_function_impl(StepMode mode) {
+  switch (mode) {
+    case StepMode::drift:
+      return reinterpret_cast<const void*>(&clump_kernel<Real, StepMode::drift>);
+    case StepMode::fused:
+      return reinterpret_cast<const void*>(&clump_kernel<Real, StepMode::fused>);
+    case StepMode::final_kick:
+      return reinterpret_cast<const void*>(&clump_kernel<Real, StepMode::final_kick>);
+    case StepMode::initial:
+      return reinterpret_cast<const void*>(&clump_kernel<Real, StepMode::initial>);
+  }
+  return nullptr;
+}
+
+template <typename Real>
+void launch_clumps_impl(StepMode mode, const KernelArguments<Real>& a, cudaStream_t stream) {
+  if (a.constants.clumps.count == 0u) return;
+  const dim3 grid(a.constants.clumps.block_count);
+  const dim3 block(kBlockSize);
+  const cudaGraphConditionalHandle none{};
+  switch (mode) {
+    case StepMode::drift:
+      clump_kernel<Real, StepMode::drift><<<grid, block, 0, stream>>>(a, none, 0);
+      break;
+    case StepMode::fused:
+      clump_kernel<Real, StepMode::fused><<<grid, block, 0, stream>>>(a, none, 0);
+      break;
+    case StepMode::final_kick:
+      clump_kernel<Real, StepMode::final_kick><<<grid, block, 0, stream>>>(a, none, 0);
+      break;
+    case StepMode::initial:
+      clump_kernel<Real, StepMode::initial><<<grid, block, 0, stream>>>(a, none, 0);
+      break;
+  }
+  TD_CUDA(cudaGetLastError());
 }
 
 /// One thread per parallel bond (bond_body.hpp); the block's partial sums in a fixed order.

@@ -16,6 +16,16 @@ void launch_step<double>(StepMode mode, const KernelArguments<double>& a, cudaSt
 }
 
 template <>
+const void* clump_kernel_function<double>(StepMode mode) {
+  return clump_kernel_function_impl<double>(mode);
+}
+
+template <>
+void launch_clumps<double>(StepMode mode, const KernelArguments<double>& a, cudaStream_t stream) {
+  launch_clumps_impl<double>(mode, a, stream);
+}
+
+template <>
 const void* bond_kernel_function<double>() {
   return reinterpret_cast<const void*>(&bond_kernel<double>);
 }

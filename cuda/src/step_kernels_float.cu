@@ -17,6 +17,16 @@ void launch_step<float>(StepMode mode, const KernelArguments<float>& a, cudaStre
 }
 
 template <>
+const void* clump_kernel_function<float>(StepMode mode) {
+  return clump_kernel_function_impl<float>(mode);
+}
+
+template <>
+void launch_clumps<float>(StepMode mode, const KernelArguments<float>& a, cudaStream_t stream) {
+  launch_clumps_impl<float>(mode, a, stream);
+}
+
+template <>
 const void* bond_kernel_function<float>() {
   return reinterpret_cast<const void*>(&bond_kernel<float>);
 }

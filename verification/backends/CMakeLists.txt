@@ -59,10 +59,10 @@ if(TOUCHDOWN_HAVE_CUDA)
                         touchdown_backend_test_support_device touchdown_warnings)
 endif()
 
-# Scenes with rigid clumps are refused by the CUDA backend with the key named.
-touchdown_add_test(NAME backend_clump_refusal_emulated_test SOURCES backend_clump_refusal_test.cpp
+# Rigid clumps against the reference (double bitwise on the emulation), and what is refused.
+touchdown_add_test(NAME backend_clump_emulated_test SOURCES backend_clump_test.cpp
                    LIBS touchdown_backend_test_support LABELS cpu)
 if(TOUCHDOWN_HAVE_CUDA)
-  touchdown_add_test(NAME backend_clump_refusal_gpu_test SOURCES backend_clump_refusal_test.cpp
+  touchdown_add_test(NAME backend_clump_gpu_test SOURCES backend_clump_test.cpp
                      LIBS touchdown_backend_test_support_device LABELS gpu)
 endif()

@@ -1,0 +1,449 @@
+/// Rigid multi-sphere clumps (docs/theory/dem.md section 13, docs/theory/cuda.md "Clumps") on the
+/// CUDA backend against the CPU reference (docs/verification/cuda.md, "Clumps"), Ginkgo style:
+/// a settling bed of dimers, tetrahedra, bent trimers and free spheres in a walled box through
+/// many neighbour rebuilds, a clump dropped on a triangle-mesh floor, and the torque-free
+/// asymmetric rotor. Positions, velocities, spins, forces and torques of every particle and the
+/// clumps' read-back (read_clumps) must be bitwise those of the reference in double precision on
+/// the host emulation; the ledger within named tolerances (sums in another order). The members
+/// of one clump overlap, so a backend that let them interact (no intra-clump exclusion) parts
+/// from the reference at the first step; one that summed a clump's member loads in another order
+/// parts by ulps, which the bitwise comparison catches.
+///
+/// Built once per backend like backend_equivalence_test.cpp: against the host emulation of the
+/// CUDA kernels (label cpu, CI) and against the device (label gpu, skipped without a GPU).
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "backend_compare.hpp"
+#include "backend_targets.hpp"
+#include "touchdown/clump_pose.hpp"
+#include "touchdown/cpu_dem_backend.hpp"
+#include "touchdown/cuda_backend.hpp"
+#include "touchdown/errors.hpp"
+
+namespace touchdown::backend_tests {
+namespace {
+
+constexpr double kDensity = 2500.0;
+
+Material grain_material() {
+  Material m;
+  m.name = "grain";
+  m.youngs_modulus = 1.0e7;
+  m.poisson_ratio = 0.3;
+  m.density = kDensity;
+  m.restitution = 0.5;
+  m.friction = 0.5;
+  return m;
+}
+
+ClumpTemplate dimer(double r) {
+  ClumpTemplate t;
+  t.name = "dimer";
+  t.member_offsets = {{-0.5 * r, 0.0, 0.0}, {0.5 * r, 0.0, 0.0}};  // overlapping members
+  t.member_radii = {r, r};
+  return t;
+}
+
+/// A regular tetrahedron of four overlapping spheres (centres 1.2 r apart).
+ClumpTemplate tetra(double r) {
+  ClumpTemplate t;
+  t.name = "tetra";
+  const double a = 1.2 * r / std::sqrt(8.0);
+  t.member_offsets = {{a, a, a}, {a, -a, -a}, {-a, a, -a}, {-a, -a, a}};
+  t.member_radii = {r, r, r, r};
+  return t;
+}
+
+/// Unequal spheres, no symmetry: three distinct principal moments, axes off the template's.
+ClumpTemplate bent_trimer(double r) {
+  ClumpTemplate t;
+  t.name = "bent trimer";
+  t.member_offsets = {{0.0, 0.0, 0.0}, {1.3 * r, 0.2 * r, 0.1 * r}, {-0.3 * r, 1.1 * r, -0.2 * r}};
+  t.member_radii = {r, 0.8 * r, 0.6 * r};
+  return t;
+}
+
+/// Uniform numbers in [0, 1) (SplitMix64).
+struct Random {
+  std::uint64_t state;
+  double uniform() {
+    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    z ^= z >> 31;
+    return static_cast<double>(z >> 11) * 0x1.0p-53;
+  }
+};
+
+/// A walled box (floor and four side walls) of clumps of three shapes and free spheres, falling
+/// at different speeds under tilted gravity so that the layers run into each other, the floor
+/// and the walls within a few hundred steps. The second material has the elastic-plastic rolling
+/// law (its pair slots carry the stored torque across the rebuilds); a forced rebuild every 10
+/// steps.
+Scene settling_bed() {
+  Scene s;
+  s.materials.push_back(grain_material());
+  Material rolling = grain_material();
+  rolling.name = "rolling grain";
+  rolling.rolling_friction = 0.2;
+  rolling.rolling_model = RollingModel::elastic_plastic;
+  s.materials.push_back(rolling);
+  s.time.step = 2e-5;
+  s.gravity = {0.3, -0.2, -9.81};
+  s.neighbours.forced_rebuild_interval = 10;
+  const double r = 0.002, cell = 3.6 * r;  // the bounding spheres (<= 1.9 r) do not overlap
+  const int per_side = 5;
+  const double side = per_side * cell;
+  const char* names[5] = {"floor", "x-", "x+", "y-", "y+"};
+  const Vec3 normals[5] = {{0, 0, 1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
+  const Vec3 points[5] = {{0, 0, 0}, {0, 0, 0}, {side, 0, 0}, {0, 0, 0}, {0, side, 0}};
+  for (int k = 0; k < 5; ++k) {
+    Plane p;
+    p.name = names[k];
+    p.normal = normals[k];
+    p.point = points[k];
+    p.material = 0;
+    s.planes.push_back(p);
+  }
+  s.clumps.templates = {dimer(r), tetra(0.8 * r), bent_trimer(0.9 * r)};
+  Random random{21};
+  const int count = 3 * per_side * per_side;
+  for (int k = 0; k < count; ++k) {
+    const int layer = k / (per_side * per_side), in_layer = k % (per_side * per_side);
+    const Vec3 centre{(in_layer % per_side + 0.5) * cell, (in_layer / per_side + 0.5) * cell,
+                      (layer + 0.6) * cell};
+    const Vec3 velocity{1.5 * (random.uniform() - 0.5), 1.5 * (random.uniform() - 0.5),
+                        1.5 * (random.uniform() - 0.5) - 0.5};
+    const Vec3 spin{60.0 * (random.uniform() - 0.5), 60.0 * (random.uniform() - 0.5),
+                    60.0 * (random.uniform() - 0.5)};
+    const std::int32_t material = k % 3 == 0 ? 1 : 0;
+    if (k % 4 == 3) {  // a free sphere among the clumps
+      s.particles.add(centre, (0.8 + 0.3 * random.uniform()) * r, material, velocity, spin);
+      continue;
+    }
+    Clump c;
+    c.template_index = k % 3;
+    c.scale = 0.9 + 0.2 * random.uniform();
+    c.position = centre;
+    c.orientation = uniform_rotation(random.uniform(), random.uniform(), random.uniform());
+    c.velocity = velocity;
+    c.angular_velocity = spin;
+    append_clump(s, c, material);
+  }
+  return s;
+}
+
+/// The reference's drop scene (verification/dem/clump_test.cpp) on a two-triangle mesh floor.
+Scene clump_on_mesh_floor() {
+  Scene s;
+  s.materials.push_back(grain_material());
+  s.time.step = 1e-5;
+  s.gravity = {0.0, 0.0, -9.81};
+  TriangleMesh floor;
+  floor.name = "floor mesh";
+  floor.vertices = {{-1.0, -1.0, 0.0}, {1.0, -1.0, 0.0}, {1.0, 1.0, 0.0}, {-1.0, 1.0, 0.0}};
+  floor.triangles = {{0, 1, 2}, {0, 2, 3}};
+  s.meshes.push_back(floor);
+  s.clumps.templates.push_back(bent_trimer(0.005));
+  Clump c;
+  c.position = {0.0, 0.0, 0.012};
+  c.orientation = normalised({0.8, 0.3, 0.4, -0.2});
+  c.velocity = {0.1, 0.0, -0.4};
+  c.angular_velocity = {2.0, 1.0, -3.0};
+  append_clump(s, c, 0);
+  return s;
+}
+
+/// The torque-free asymmetric rotor of the reference's tests: spin off every principal axis.
+Scene free_rotor() {
+  Scene s;
+  s.materials.push_back(grain_material());
+  s.time.step = 1e-4;
+  s.clumps.templates.push_back(bent_trimer(0.01));
+  Clump c;
+  c.position = {0.1, 0.2, 0.3};
+  c.orientation = normalised({0.9, 0.1, -0.3, 0.2});
+  c.velocity = {0.2, -0.1, 0.05};
+  c.angular_velocity = {3.0, -2.0, 5.0};
+  append_clump(s, c, 0);
+  return s;
+}
+
+struct Case {
+  std::string name;
+  Scene (*make)();
+  std::vector<std::int64_t> chunks;  ///< advances, compared after each
+};
+
+std::vector<Case> cases() {
+  // Uneven chunks: advance boundaries fall between the rebuilds (on the device: whole graphs,
+  // remainder graphs and single steps).
+  return {{"settling_bed", &settling_bed, {1, 499, 1370, 3130}},
+          {"mesh_floor", &clump_on_mesh_floor, {1, 999, 1700, 3300}},
+          {"free_rotor", &free_rotor, {1, 499, 1500}}};
+}
+
+struct Param {
+  Target target;
+  Case scene;
+};
+
+void PrintTo(const Param& p, std::ostream* os) { *os << p.target.name << " " << p.scene.name; }
+
+std::vector<Param> params() {
+  std::vector<Param> out;
+  for (const Target& t : targets_of_this_build()) {
+    if (t.precision != Precision::double_precision) continue;  // mixed: refused (below)
+    for (const Case& c : cases()) out.push_back({t, c});
+  }
+  return out;
+}
+
+std::string param_name(const testing::TestParamInfo<Param>& info) {
+  return info.param.target.name + "_" + info.param.scene.name;
+}
+
+std::string target_name(const testing::TestParamInfo<Target>& target) {
+  return target.param.name;
+}
+
+/// Largest distance in ulps between two doubles (0 for bitwise equal values).
+std::uint64_t ulps(double a, double b) {
+  if (a == b) return 0;
+  std::int64_t ia = 0, ib = 0;
+  std::memcpy(&ia, &a, sizeof a);
+  std::memcpy(&ib, &b, sizeof b);
+  if (ia < 0) ia = std::numeric_limits<std::int64_t>::min() - ia;
+  if (ib < 0) ib = std::numeric_limits<std::int64_t>::min() - ib;
+  return ia > ib ? static_cast<std::uint64_t>(ia - ib) : static_cast<std::uint64_t>(ib - ia);
+}
+
+class ClumpEquivalence : public testing::TestWithParam<Param> {
+ protected:
+  void SetUp() override {
+    const std::string reason = skip_reason(GetParam().target);
+    if (!reason.empty()) GTEST_SKIP() << reason;
+    scene_ = GetParam().scene.make();
+    BackendOptions options;
+    options.threads = 1;
+    reference_ = make_cpu_dem_backend(scene_, options);
+    tested_ = make_target(GetParam().target, scene_);
+  }
+
+  /// Double precision: the reference's IEEE operations in its order (no FMA on either side), the
+  /// same C library's sin and cos: bitwise on the emulation. On the device, sin and cos of CUDA's
+  /// maths library are within 2 ulps but not always correctly rounded (CUDA C Programming Guide,
+  /// "Mathematical functions", double precision), so the NO_SQUISH rotation may differ by an ulp
+  /// per step; colliding grains amplify it. Bound there 1e-9 of the state's scale: the issue's
+  /// 1e-12 times the growth a few hundred contact steps can give (to be measured on the device).
+  double state_bound() const { return GetParam().target.on_device ? 1e-9 : 1e-12; }
+  bool bitwise() const { return !GetParam().target.on_device; }
+
+  void compare() {
+    ASSERT_EQ(tested_->step_count(), reference_->step_count());
+    const ParticleSnapshot r = reference_->read_particles();
+    const ParticleSnapshot t = tested_->read_particles();
+    expect_particles_close_to_reference(t, r, scene_, state_bound(), bitwise());
+
+    // The clumps' pose and motion, component by component.
+    const std::vector<Clump> cr = reference_->read_clumps();
+    const std::vector<Clump> ct = tested_->read_clumps();
+    ASSERT_EQ(ct.size(), cr.size());
+    ASSERT_FALSE(cr.empty());
+    std::uint64_t worst_ulps = 0;
+    double worst_relative = 0.0;
+    const auto offer = [&](double a, double b, double scale) {
+      worst_ulps = std::max(worst_ulps, ulps(a, b));
+      worst_relative = std::max(worst_relative, std::fabs(a - b) / scale);
+    };
+    double speed_scale = 0.0, spin_scale = 0.0, length_scale = 0.0;
+    for (const Clump& c : cr) {
+      speed_scale = std::max(speed_scale, norm(c.velocity));
+      spin_scale = std::max(spin_scale, norm(c.angular_velocity));
+      length_scale = std::max(length_scale, norm(c.position));
+    }
+    speed_scale = std::max(speed_scale, 1e-30);
+    spin_scale = std::max(spin_scale, 1e-30);
+    for (std::size_t c = 0; c < cr.size(); ++c) {
+      EXPECT_EQ(ct[c].template_index, cr[c].template_index);
+      EXPECT_EQ(ct[c].first_particle, cr[c].first_particle);
+      offer(ct[c].position.x, cr[c].position.x, length_scale);
+      offer(ct[c].position.y, cr[c].position.y, length_scale);
+      offer(ct[c].position.z, cr[c].position.z, length_scale);
+      offer(ct[c].orientation.w, cr[c].orientation.w, 1.0);
+      offer(ct[c].orientation.x, cr[c].orientation.x, 1.0);
+      offer(ct[c].orientation.y, cr[c].orientation.y, 1.0);
+      offer(ct[c].orientation.z, cr[c].orientation.z, 1.0);
+      offer(ct[c].velocity.x, cr[c].velocity.x, speed_scale);
+      offer(ct[c].velocity.y, cr[c].velocity.y, speed_scale);
+      offer(ct[c].velocity.z, cr[c].velocity.z, speed_scale);
+      offer(ct[c].angular_velocity.x, cr[c].angular_velocity.x, spin_scale);
+      offer(ct[c].angular_velocity.y, cr[c].angular_velocity.y, spin_scale);
+      offer(ct[c].angular_velocity.z, cr[c].angular_velocity.z, spin_scale);
+    }
+    std::printf("  %-24s %.3e relative, %llu ulps (%zu clumps)\n", "read_clumps", worst_relative,
+                static_cast<unsigned long long>(worst_ulps), cr.size());
+    EXPECT_LE(worst_relative, state_bound()) << "read_clumps";
+    if (bitwise()) {
+      EXPECT_EQ(worst_ulps, 0u) << "read_clumps";
+    }
+
+    // The ledger: sums over particles, clumps and contacts in another order than the
+    // reference's (blocks of the sorted order, then the clumps' blocks): a few hundred ulps of
+    // the largest term, bound 1e-11 of the energy scale (as backend_rolling_test).
+    const EnergyReport er = reference_->energies();
+    const EnergyReport et = tested_->energies();
+    const double scale = std::fabs(er.translational_kinetic) + std::fabs(er.rotational_kinetic) +
+                         std::fabs(er.gravitational_potential) + std::fabs(er.normal_elastic) +
+                         std::fabs(er.tangential_elastic) + std::fabs(er.rolling_elastic) +
+                         std::fabs(er.dissipated()) + std::fabs(er.work_by_moving_walls);
+    double worst = 0.0;
+    const auto energy = [&](const char* what, double a, double b) {
+      worst = std::max(worst, std::fabs(a - b) / scale);
+      EXPECT_LE(std::fabs(a - b), 1e-11 * scale)
+          << what << ": " << a << " vs reference " << b << " (scale " << scale << ")";
+    };
+    energy("translational kinetic", et.translational_kinetic, er.translational_kinetic);
+    energy("rotational kinetic", et.rotational_kinetic, er.rotational_kinetic);
+    energy("gravitational potential", et.gravitational_potential, er.gravitational_potential);
+    energy("normal elastic", et.normal_elastic, er.normal_elastic);
+    energy("tangential elastic", et.tangential_elastic, er.tangential_elastic);
+    energy("rolling elastic", et.rolling_elastic, er.rolling_elastic);
+    energy("normal damping work", et.normal_damping_work, er.normal_damping_work);
+    energy("tangential damping work", et.tangential_damping_work, er.tangential_damping_work);
+    energy("friction work", et.friction_work, er.friction_work);
+    energy("rolling friction work", et.rolling_friction_work, er.rolling_friction_work);
+    energy("work by moving walls", et.work_by_moving_walls, er.work_by_moving_walls);
+    std::printf("  %-24s %.3e of the energy scale %.4e J\n", "worst energy term", worst, scale);
+    expect_close_to_reference("plane forces", tested_->plane_forces(), reference_->plane_forces(),
+                              1e-11, false);
+    const ContactStatistics sr = reference_->contact_statistics();
+    const ContactStatistics st = tested_->contact_statistics();
+    EXPECT_EQ(st.particle_contacts, sr.particle_contacts);
+    EXPECT_EQ(st.wall_contacts, sr.wall_contacts);
+    EXPECT_EQ(st.neighbour_rebuilds, sr.neighbour_rebuilds);
+    std::printf("  contacts %lld (reference %lld), wall contacts %lld (%lld), rebuilds %lld (%lld)\n",
+                static_cast<long long>(st.particle_contacts),
+                static_cast<long long>(sr.particle_contacts),
+                static_cast<long long>(st.wall_contacts), static_cast<long long>(sr.wall_contacts),
+                static_cast<long long>(st.neighbour_rebuilds),
+                static_cast<long long>(sr.neighbour_rebuilds));
+  }
+
+  Scene scene_;
+  std::unique_ptr<Backend> reference_;
+  std::unique_ptr<Backend> tested_;
+};
+
+TEST_P(ClumpEquivalence, MatchesTheReferenceThroughTheRun) {
+  compare();  // the set-up: the members' rigid placement and the forces at t = 0
+  std::int64_t done = 0;
+  std::int64_t max_contacts = 0;
+  for (const std::int64_t steps : GetParam().scene.chunks) {
+    reference_->advance(steps);
+    tested_->advance(steps);
+    done += steps;
+    SCOPED_TRACE("after step " + std::to_string(done));
+    compare();
+    const ContactStatistics s = reference_->contact_statistics();
+    max_contacts = std::max(max_contacts, s.particle_contacts + s.wall_contacts +
+                                              static_cast<std::int64_t>(
+                                                  reference_->mesh_contacts().size()));
+    // The mesh contacts' records (force on the wall per contact, in the reference's order).
+    const std::vector<MeshContactForce> mr = reference_->mesh_contacts();
+    const std::vector<MeshContactForce> mt = tested_->mesh_contacts();
+    ASSERT_EQ(mt.size(), mr.size());
+    std::vector<Vec3> fr, ft;
+    for (std::size_t q = 0; q < mr.size(); ++q) {
+      fr.push_back(mr[q].force);
+      ft.push_back(mt[q].force);
+    }
+    std::printf("  mesh contacts %zu (reference %zu)\n", mt.size(), mr.size());
+    if (!fr.empty()) expect_close_to_reference("mesh contact forces", ft, fr, state_bound(), bitwise());
+  }
+  const ContactStatistics s = reference_->contact_statistics();
+  if (GetParam().scene.name == "settling_bed") {
+    // The case is meant to exercise contacts between clumps and rebuilds that re-sort them.
+    EXPECT_GT(s.particle_contacts, 20) << "the bed did not pack";
+    EXPECT_GE(s.neighbour_rebuilds, 50) << "too few rebuilds";
+  } else if (GetParam().scene.name == "mesh_floor") {
+    // It bounced off the floor (the checkpoints may fall between its contacts): the contact
+    // damping did work.
+    EXPECT_GT(reference_->energies().normal_damping_work, 0.0)
+        << "the clump never reached the mesh floor";
+  } else {
+    EXPECT_EQ(max_contacts, 0) << "the rotor is meant to be torque-free";
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Targets, ClumpEquivalence, testing::ValuesIn(params()), param_name);
+
+// ---------------------------------------------------------------------------------------------
+// What is refused
+
+class ClumpRefusal : public testing::TestWithParam<Target> {};
+
+/// Combinations the reference refuses are refused by the CUDA backend with the same key.
+TEST_P(ClumpRefusal, CombinationsTheReferenceRefusesAreRefusedWithTheKeyNamed) {
+  if (const std::string reason = skip_reason(GetParam()); !reason.empty()) GTEST_SKIP() << reason;
+  const auto expect_refused = [&](const Scene& s, const std::string& key) {
+    BackendOptions options;
+    options.threads = 1;
+    EXPECT_THROW(make_cpu_dem_backend(s, options), InvalidSceneError) << key;
+    try {
+      make_target(GetParam(), s);
+      ADD_FAILURE() << "accepted: " << key;
+    } catch (const InvalidSceneError& e) {
+      EXPECT_NE(std::string(e.what()).find(key), std::string::npos) << e.what();
+    } catch (const BackendUnavailableError& e) {
+      // The mixed mode refuses clumps before it looks at the combination.
+      EXPECT_EQ(GetParam().precision, Precision::mixed) << e.what();
+    }
+  };
+  {
+    Scene s = free_rotor();
+    s.periodic_box.periodic = {true, false, false};
+    s.periodic_box.lower = {-1.0, -1.0, -1.0};
+    s.periodic_box.upper = {1.0, 1.0, 1.0};
+    expect_refused(s, "periodic_box.periodic");
+  }
+  {
+    Scene s = free_rotor();
+    s.bonds.create_at_start = true;
+    expect_refused(s, "(bonds)");
+  }
+  {
+    Scene s = free_rotor();
+    s.particles.position[1].x += 1e-4;  // member 1 away from its rigid place
+    expect_refused(s, "particles.position[1]");
+  }
+}
+
+/// The mixed-precision mode has no clumps yet: refused with the key and the precision named.
+TEST_P(ClumpRefusal, MixedPrecisionRefusesClumpsWithTheKeyNamed) {
+  if (const std::string reason = skip_reason(GetParam()); !reason.empty()) GTEST_SKIP() << reason;
+  if (GetParam().precision != Precision::mixed) GTEST_SKIP() << "double precision runs clumps";
+  try {
+    make_target(GetParam(), free_rotor());
+    FAIL() << "the mixed mode accepted clumps";
+  } catch (const BackendUnavailableError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("clumps.bodies"), std::string::npos) << what;
+    EXPECT_NE(what.find("mixed"), std::string::npos) << what;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Targets, ClumpRefusal, testing::ValuesIn(targets_of_this_build()),
+                         target_name);
+
+}  // namespace
+}  // namespace touchdown::backend_tests
