@@ -243,13 +243,25 @@ class ClumpEquivalence : public testing::TestWithParam<Param> {
   /// same C library's sin and cos: bitwise on the emulation. On the device, sin and cos of CUDA's
   /// maths library are within 2 ulps but not always correctly rounded (CUDA C Programming Guide,
   /// "Mathematical functions", double precision), so the NO_SQUISH rotation may differ by an ulp
-  /// per step; colliding grains amplify it. Bound there 1e-9 of the state's scale: the issue's
-  /// 1e-12 times the growth a few hundred contact steps can give (to be measured on the device).
+  /// per step, and colliding grains amplify it. The growth of a perturbation of a few ulps in the
+  /// settling bed, measured on the emulation (the member loads summed in reversed order, a
+  /// mutation: docs/verification/cuda.md "Clumps"): 1e-14 of the state at step 500, 7e-11 at
+  /// 1870, 4e-5 at 5000 (energies 4e-9 there). Bound on the device 1e-9 per particle up to step
+  /// 2000 (a factor 10 above that growth); later only the ledger, at 1e-6 of the energy scale
+  /// (250 x the measured 4e-9). Not yet run on a device.
   double state_bound() const { return GetParam().target.on_device ? 1e-9 : 1e-12; }
   bool bitwise() const { return !GetParam().target.on_device; }
+  /// The device past step 2000: trajectories part by the amplified rounding (above).
+  bool ledger_only() const {
+    return GetParam().target.on_device && tested_->step_count() > 2000;
+  }
 
   void compare() {
     ASSERT_EQ(tested_->step_count(), reference_->step_count());
+    if (ledger_only()) {
+      compare_ledger(1e-6);
+      return;
+    }
     const ParticleSnapshot r = reference_->read_particles();
     const ParticleSnapshot t = tested_->read_particles();
     expect_particles_close_to_reference(t, r, scene_, state_bound(), bitwise());
@@ -300,6 +312,23 @@ class ClumpEquivalence : public testing::TestWithParam<Param> {
     // The ledger: sums over particles, clumps and contacts in another order than the
     // reference's (blocks of the sorted order, then the clumps' blocks): a few hundred ulps of
     // the largest term, bound 1e-11 of the energy scale (as backend_rolling_test).
+    compare_ledger(1e-11);
+    expect_close_to_reference("plane forces", tested_->plane_forces(), reference_->plane_forces(),
+                              1e-11, false);
+    const ContactStatistics sr = reference_->contact_statistics();
+    const ContactStatistics st = tested_->contact_statistics();
+    EXPECT_EQ(st.particle_contacts, sr.particle_contacts);
+    EXPECT_EQ(st.wall_contacts, sr.wall_contacts);
+    EXPECT_EQ(st.neighbour_rebuilds, sr.neighbour_rebuilds);
+    std::printf("  contacts %lld (reference %lld), wall contacts %lld (%lld), rebuilds %lld (%lld)\n",
+                static_cast<long long>(st.particle_contacts),
+                static_cast<long long>(sr.particle_contacts),
+                static_cast<long long>(st.wall_contacts), static_cast<long long>(sr.wall_contacts),
+                static_cast<long long>(st.neighbour_rebuilds),
+                static_cast<long long>(sr.neighbour_rebuilds));
+  }
+
+  void compare_ledger(double bound) {
     const EnergyReport er = reference_->energies();
     const EnergyReport et = tested_->energies();
     const double scale = std::fabs(er.translational_kinetic) + std::fabs(er.rotational_kinetic) +
@@ -309,7 +338,7 @@ class ClumpEquivalence : public testing::TestWithParam<Param> {
     double worst = 0.0;
     const auto energy = [&](const char* what, double a, double b) {
       worst = std::max(worst, std::fabs(a - b) / scale);
-      EXPECT_LE(std::fabs(a - b), 1e-11 * scale)
+      EXPECT_LE(std::fabs(a - b), bound * scale)
           << what << ": " << a << " vs reference " << b << " (scale " << scale << ")";
     };
     energy("translational kinetic", et.translational_kinetic, er.translational_kinetic);
@@ -324,19 +353,6 @@ class ClumpEquivalence : public testing::TestWithParam<Param> {
     energy("rolling friction work", et.rolling_friction_work, er.rolling_friction_work);
     energy("work by moving walls", et.work_by_moving_walls, er.work_by_moving_walls);
     std::printf("  %-24s %.3e of the energy scale %.4e J\n", "worst energy term", worst, scale);
-    expect_close_to_reference("plane forces", tested_->plane_forces(), reference_->plane_forces(),
-                              1e-11, false);
-    const ContactStatistics sr = reference_->contact_statistics();
-    const ContactStatistics st = tested_->contact_statistics();
-    EXPECT_EQ(st.particle_contacts, sr.particle_contacts);
-    EXPECT_EQ(st.wall_contacts, sr.wall_contacts);
-    EXPECT_EQ(st.neighbour_rebuilds, sr.neighbour_rebuilds);
-    std::printf("  contacts %lld (reference %lld), wall contacts %lld (%lld), rebuilds %lld (%lld)\n",
-                static_cast<long long>(st.particle_contacts),
-                static_cast<long long>(sr.particle_contacts),
-                static_cast<long long>(st.wall_contacts), static_cast<long long>(sr.wall_contacts),
-                static_cast<long long>(st.neighbour_rebuilds),
-                static_cast<long long>(sr.neighbour_rebuilds));
   }
 
   Scene scene_;
@@ -359,6 +375,7 @@ TEST_P(ClumpEquivalence, MatchesTheReferenceThroughTheRun) {
                                               static_cast<std::int64_t>(
                                                   reference_->mesh_contacts().size()));
     // The mesh contacts' records (force on the wall per contact, in the reference's order).
+    if (ledger_only()) continue;
     const std::vector<MeshContactForce> mr = reference_->mesh_contacts();
     const std::vector<MeshContactForce> mt = tested_->mesh_contacts();
     ASSERT_EQ(mt.size(), mr.size());
