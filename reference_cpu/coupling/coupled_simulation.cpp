@@ -4,6 +4,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <future>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -157,14 +158,20 @@ CoupledSimulation::CoupledSimulation(Scene soil_scene, const mbd::MultibodyDescr
     // Multi-rate: a structure that meets the soil through its mesh steps at the DEM step (unless
     // a capsule chain follows its beams: the chains' paths are made for the long step).
     bool soil_step = coupling.mesh_structures_at_soil_step && multi_rate_ > 1 && d.mesh >= 0;
-    for (const BodyCapsuleChain& c : capsules_) soil_step = soil_step && c.structure != static_cast<int>(s);
+    bool soil_free = d.mesh < 0;
+    for (const BodyCapsuleChain& c : capsules_) {
+      soil_step = soil_step && c.structure != static_cast<int>(s);
+      soil_free = soil_free && c.structure != static_cast<int>(s);
+    }
     at_soil_step_.push_back(soil_step);
+    soil_free_.push_back(soil_free);
     structures_.emplace_back(std::move(d), pose(body), soil_scene.gravity,
                              soil_step ? soil_scene.time.step : long_step);
   }
   soil_step_vertices_.resize(meshes_.size());
   for (std::size_t s = 0; s < at_soil_step_.size(); ++s) {
     if (at_soil_step_[s]) soil_step_structures_.push_back(s);
+    if (soil_free_[s]) soil_free_structures_.push_back(s);
   }
   structure_loads_.assign(structures_.size(), BodyLoad{});
   predicted_nodes_.resize(structures_.size());
@@ -709,9 +716,33 @@ void CoupledSimulation::long_step() {
     end_acceleration[b] = (now.velocity - start_states[b].velocity) / h;
     end_angular_acceleration[b] = (now.angular_velocity - start_states[b].angular_velocity) / h;
   }
+  // The structures the soil never touches (the cabin skin) need nothing of the DEM steps: their
+  // soil forces are zero at every DEM step, so their trial and final steps, with the body's pose
+  // and the accelerations known now, run on a thread of their own beside the DEM steps below (the
+  // same operations on the same values as in the loops that skip them, so the same bits). On one
+  // thread (options.threads = 1) they run in place at the join instead.
+  std::vector<BodyPose> soil_free_poses;
+  for (const std::size_t s : soil_free_structures_) soil_free_poses.push_back(pose(structures_[s].description().body));
+  const auto run_soil_free = [&, k] {
+    for (std::size_t n = 0; n < soil_free_structures_.size(); ++n) {
+      const std::size_t s = soil_free_structures_[n];
+      FlexibleStructure& st = structures_[s];
+      const auto body = static_cast<std::size_t>(st.description().body);
+      const std::vector<Vec3> zero(st.node_count(), Vec3{});
+      st.predict(soil_free_poses[n], end_acceleration[body], end_angular_acceleration[body], zero,
+                 predicted_nodes_[s], predicted_node_velocities_[s]);
+      if (implicit_exchange_) st.set_contact_linearisation(soil_free_poses[n], {});
+      structure_loads_[s] = st.step(soil_free_poses[n], end_acceleration[body],
+                                    end_angular_acceleration[body], zero, k > 1);
+    }
+  };
+  std::future<void> soil_free_steps =
+      std::async(structure_threads_ > 1 && !soil_free_structures_.empty() ? std::launch::async
+                                                                          : std::launch::deferred,
+                 run_soil_free);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (std::size_t s = 0; s < ns; ++s) {
-    if (at_soil_step_[s]) continue;  // steps inside the DEM loop below
+    if (at_soil_step_[s] || soil_free_[s]) continue;  // inside the DEM loop below / beside it
     const auto body = static_cast<std::size_t>(structures_[s].description().body);
     structures_[s].predict(pose(static_cast<int>(body)), end_acceleration[body],
                            end_angular_acceleration[body], start_forces[s], predicted_nodes_[s],
@@ -767,6 +798,7 @@ void CoupledSimulation::long_step() {
       }
       std::vector<Vec3> f;
       for (std::size_t s = 0; s < ns; ++s) {
+        if (soil_free_[s]) continue;  // zero, and its structure is stepping beside this loop
         structure_node_forces(s, f);
         for (std::size_t i = 0; i < f.size(); ++i) sum_forces[s][i] += w * f[i];
       }
@@ -778,7 +810,9 @@ void CoupledSimulation::long_step() {
   collect_loads();
   if (k == 1) {
     rigid_mesh_loads(rigid_end);
-    for (std::size_t s = 0; s < ns; ++s) structure_node_forces(s, end_forces[s]);
+    for (std::size_t s = 0; s < ns; ++s) {
+      if (!soil_free_[s]) structure_node_forces(s, end_forces[s]);
+    }
   } else {
     const double two_over_k = 2.0 / k;
     rigid_end.assign(nb, BodyLoad{});
@@ -787,6 +821,7 @@ void CoupledSimulation::long_step() {
       rigid_end[b].torque = two_over_k * rigid_sum[b].torque - rigid_start[b].torque;
     }
     for (std::size_t s = 0; s < ns; ++s) {
+      if (soil_free_[s]) continue;
       end_forces[s].resize(sum_forces[s].size());
       for (std::size_t i = 0; i < sum_forces[s].size(); ++i) {
         end_forces[s][i] = two_over_k * sum_forces[s][i] - start_forces[s][i];
@@ -796,13 +831,14 @@ void CoupledSimulation::long_step() {
   lap(mark, phase_times_.exchange_seconds);
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (std::size_t s = 0; s < ns; ++s) {
-    if (at_soil_step_[s]) continue;  // stepped at every DEM step above
+    if (at_soil_step_[s] || soil_free_[s]) continue;  // stepped at every DEM step / beside them
     if (implicit_exchange_) linearise_structure_contacts(s);
     const auto body = static_cast<std::size_t>(structures_[s].description().body);
     structure_loads_[s] = structures_[s].step(pose(static_cast<int>(body)), end_acceleration[body],
                                               end_angular_acceleration[body], end_forces[s],
                                               k > 1);
   }
+  soil_free_steps.get();  // rethrows what the soil-free structures' steps threw
   for (std::size_t b = 0; b < nb; ++b) {
     bodies_.set_external_load(static_cast<int>(b), rigid_end[b].force, rigid_end[b].torque);
   }

@@ -277,6 +277,11 @@ class CoupledSimulation {
   std::vector<bool> at_soil_step_;
   /// The indices of those structures, in order (the parallel loops' lists).
   std::vector<std::size_t> soil_step_structures_;
+  /// Per structure: the soil never touches it (no mesh, no capsule chain follows it: the cabin
+  /// skin). Its long step needs nothing of the DEM steps and runs beside them (long_step()).
+  std::vector<bool> soil_free_;
+  /// The indices of those structures, in order.
+  std::vector<std::size_t> soil_free_structures_;
   /// Per mesh of such a structure: its vertices where the soil last met them (the trial's).
   std::vector<std::vector<Vec3>> soil_step_vertices_;
   std::vector<BodyLoad> structure_loads_;
