@@ -186,6 +186,15 @@ class Engine final : public EngineBase {
   std::string capsule_alarm_message(const DeviceControl& control, std::int64_t& particle,
                                     bool at_start) const;
   [[noreturn]] void throw_blow_up(const DeviceControl& control, bool at_start);
+  /// " (particle i is member m of clumps.bodies[c])" for a clump member, "" otherwise (the
+  /// reference's wording).
+  std::string clump_note(std::int64_t particle) const {
+    if (particle < 0 || clumps_.empty()) return {};
+    const std::int32_t c = clumps_.clump_of[static_cast<std::size_t>(particle)];
+    if (c < 0) return {};
+    return fmt::format(" (particle {} is member {} of clumps.bodies[{}])", particle,
+                       particle - clumps_.bodies[static_cast<std::size_t>(c)].first, c);
+  }
   void check_halt(const DeviceControl& control, bool at_start);
 
   Scene scene_;
@@ -1641,8 +1650,9 @@ void Engine<Real>::throw_blow_up(const DeviceControl& control, bool at_start) {
                                              : fmt::format("planes[{}]", worst_plane);
       broken_message_ = fmt::format(
           "particles.position[{}] overlaps {} by {:.4g} of the smaller radius at the start; "
-          "safety.max_overlap_fraction = {}",
-          particle, other, worst, constants_.max_overlap_fraction);
+          "safety.max_overlap_fraction = {}{}{}",
+          particle, other, worst, constants_.max_overlap_fraction, clump_note(particle),
+          clump_note(partner));
       throw InvalidSceneError(broken_message_);
     }
   } else if (kind == kBlowUpMesh) {
@@ -1665,7 +1675,7 @@ void Engine<Real>::throw_blow_up(const DeviceControl& control, bool at_start) {
   }
 
   BlowUpDiagnosis d;
-  d.what = what;
+  d.what = what + clump_note(particle) + clump_note(partner);  // the reference's notes
   d.particle = particle;
   d.partner = partner;
   d.step = step;

@@ -459,6 +459,39 @@ TEST_P(ClumpRefusal, MixedPrecisionRefusesClumpsWithTheKeyNamed) {
   }
 }
 
+/// A blow-up of a clump member names the clump, as the reference's (dem_clump_test's
+/// ABlowUpNamesTheClump scene: a clump driven into a plane at 30 m/s with a step near the
+/// Rayleigh step).
+TEST_P(ClumpRefusal, ABlowUpNamesTheClumpAsTheReference) {
+  if (const std::string reason = skip_reason(GetParam()); !reason.empty()) GTEST_SKIP() << reason;
+  if (GetParam().precision == Precision::mixed) GTEST_SKIP() << "the mixed mode refuses clumps";
+  Scene s;
+  s.materials.push_back(grain_material());
+  s.time.step = 2e-4;
+  s.gravity = {0.0, 0.0, -9.81};
+  Plane floor;
+  floor.name = "floor";
+  floor.normal = {0.0, 0.0, 1.0};
+  s.planes.push_back(floor);
+  s.clumps.templates.push_back(bent_trimer(0.005));
+  Clump c;
+  c.position = {0.0, 0.0, 0.012};
+  c.velocity = {0.0, 0.0, -30.0};
+  append_clump(s, c, 0);
+  for (const bool reference : {true, false}) {
+    BackendOptions options;
+    options.threads = 1;
+    auto backend = reference ? make_cpu_dem_backend(s, options) : make_target(GetParam(), s);
+    try {
+      backend->advance(200);
+      ADD_FAILURE() << "no blow-up (" << (reference ? "reference" : "tested") << ")";
+    } catch (const SimulationBlowUpError& e) {
+      const std::string what = e.what();
+      EXPECT_NE(what.find("of clumps.bodies[0]"), std::string::npos) << what;
+    }
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Targets, ClumpRefusal, testing::ValuesIn(targets_of_this_build()),
                          target_name);
 
