@@ -105,6 +105,19 @@ TEST(BondedTriaxial, PeakStrengthAtLowConfinementRisesWithBondStrength) {
   EXPECT_GT(peak_deviator(strong), kStrongGain * peak_deviator(weak));
 }
 
+TEST(BondedTriaxial, WeakBondsBreakWhileTakingOverTheContactsLoad) {
+  // A bond replaces its contact unstressed, so after the bonding it must take over the contact's
+  // load, tangential part included (docs/verification/soil_calibration.md 10.2): at 5 kPa the
+  // contacts' friction forces over the bond area are up to ~3.5 kPa of shear stress, far above
+  // a 2 kPa shear strength (8 kPa tensile). Measured: 847 of 873 break before the shear starts.
+  // More than half is the bound: strong bonds (100 kPa) lose 1 there (the print of the strength
+  // test), so a sample whose bonds were not loaded, or a count that missed the re-consolidation,
+  // fails it.
+  const TriaxialResult& weak = run(8e3);
+  EXPECT_GT(weak.bonds_broken_before_shear, weak.bonds_created / 2);
+  EXPECT_LT(run(kWeak).bonds_broken_before_shear, run(kWeak).bonds_created / 10);
+}
+
 TEST(BondedTriaxial, LedgerClosesWithBondEnergyAndBreakage) {
   for (const TriaxialResult* r : {&run(kWeak), &run(kWeak, true)}) {
     // The books of the two stages (before bonding, bonded), each on its own backend, summed:
