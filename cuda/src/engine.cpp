@@ -268,15 +268,6 @@ Engine<Real>::Engine(const Scene& input, const BackendOptions& options, const Cu
                      std::unique_ptr<Executor<Real>> executor)
     : scene_(checked_scene(input)), tuning_(tuning), executor_(std::move(executor)) {
   (void)options;
-  if (std::is_same_v<Real, float> && !scene_.clumps.bodies.empty()) {
-    // The clump kernel is double in both modes, but the mixed mode's bounds with clumps are not
-    // measured yet (docs/theory/cuda.md, "Clumps").
-    throw BackendUnavailableError(fmt::format(
-        "the CUDA backend runs rigid clumps (clumps.bodies: {}) in double precision only; the "
-        "mixed mode refuses them: set precision double (BackendOptions::precision, "
-        "--precision double)",
-        scene_.clumps.bodies.size()));
-  }
   const Scene& scene = scene_;
   const std::size_t n = scene.particles.size();
   RunConstants& c = constants_;
