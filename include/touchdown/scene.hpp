@@ -224,7 +224,7 @@ struct Scene {
   /// Rigid bodies, joints, spring-dampers and honeycomb buffers (none by default; simulated by
   /// touchdown::mbd::MultibodySystem, docs/theory/multibody.md). Its gravity is Scene::gravity.
   mbd::MultibodyDescription multibody;
-  /// Rigid multi-sphere clumps (none by default; the CPU reference runs them, CUDA refuses them).
+  /// Rigid multi-sphere clumps (none by default; the CPU reference and the CUDA backend run them).
   ClumpSet clumps;
 };
 
