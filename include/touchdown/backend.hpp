@@ -52,6 +52,11 @@ struct EnergyReport {
   double rolling_elastic = 0.0;
   double bond_breakage_work = 0.0;       ///< released by bonds that broke (docs/theory/bonds.md)
   double boundary_damping_work = 0.0;    ///< absorbed by the Lysmer dashpots of absorbing planes
+  /// Contact elastic energy that appears, with no work done for it, when a bond that replaces its
+  /// pair's contact breaks while the spheres overlap: the Hertz normal energy of that contact at
+  /// the break step, cumulative, >= 0 (docs/theory/bonds.md, "Energy"). It enters dissipated()
+  /// with a minus sign (energy put into the books, not taken out); 0 in backends without it.
+  double bond_break_contact_energy = 0.0;
   std::int64_t broken_bonds = 0;         ///< bonds broken since the start (a count, not an energy)
 
   double mechanical() const {
@@ -60,7 +65,7 @@ struct EnergyReport {
   }
   double dissipated() const {
     return normal_damping_work + tangential_damping_work + friction_work + rolling_friction_work +
-           bond_breakage_work + boundary_damping_work;
+           bond_breakage_work + boundary_damping_work - bond_break_contact_energy;
   }
 };
 
