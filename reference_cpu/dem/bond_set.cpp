@@ -91,9 +91,13 @@ void BondSet::update(const std::vector<Vec3>& position, const std::vector<Vec3>&
   const auto blocks = static_cast<std::int64_t>((m + kBondBlock - 1) / kBondBlock);
   std::vector<BondBlockTotals>& totals = block_totals_;
   totals.assign(static_cast<std::size_t>(blocks), BondBlockTotals{});
+  block_broken_pairs_.resize(static_cast<std::size_t>(blocks));
+  pairs_broken_now_.clear();
   std::uint8_t* bonded = bonded_pair_.data();
   const auto body = [&](std::int64_t block) {
     BondBlockTotals t;
+    std::vector<std::int32_t>& broken_pairs = block_broken_pairs_[static_cast<std::size_t>(block)];
+    broken_pairs.clear();
     const std::size_t begin = static_cast<std::size_t>(block) * kBondBlock;
     const std::size_t end = std::min(m, begin + kBondBlock);
     for (std::size_t k = begin; k < end; ++k) {
@@ -123,7 +127,11 @@ void BondSet::update(const std::vector<Vec3>& position, const std::vector<Vec3>&
         contribution_[k] = BondContribution{};
         t.released += r.released_energy;
         ++t.broke;
-        if (pair_of_bond_[k] >= 0) bonded[pair_of_bond_[k]] = 0;  // an ordinary contact now
+        if (pair_of_bond_[k] >= 0) {
+          bonded[pair_of_bond_[k]] = 0;  // an ordinary contact now
+          // Its contact energy at this overlap enters the books (booked after the pair loop).
+          if (!contact_in_parallel_) broken_pairs.push_back(pair_of_bond_[k]);
+        }
         continue;
       }
       const Vec3 arm = cross(kin.normal, r.shear_force);
@@ -147,6 +155,9 @@ void BondSet::update(const std::vector<Vec3>& position, const std::vector<Vec3>&
     released_energy_ += t.released;
     broken_ += t.broke;
     max_frequency_squared = std::max(max_frequency_squared, t.max_frequency_squared);
+  }
+  for (const std::vector<std::int32_t>& b : block_broken_pairs_) {
+    pairs_broken_now_.insert(pairs_broken_now_.end(), b.begin(), b.end());
   }
   elastic_energy_ = elastic;
   max_frequency_squared_ = max_frequency_squared;

@@ -70,6 +70,13 @@ class BondSet {
   /// Adds particle i's bond forces and torques (fixed order).
   void add_to_particle(std::size_t i, Vec3& force, Vec3& torque) const;
 
+  /// Pairs (indices into the attached list) whose bond broke in the last update, in bond order;
+  /// the Hertz law acts on them in the same step. Empty when the contact acts in parallel.
+  const std::vector<std::int32_t>& pairs_broken_now() const { return pairs_broken_now_; }
+  /// Books the contact energy that appears at this step's breaks (J; see EnergyReport).
+  void add_break_contact_energy(double energy) { break_contact_energy_ += energy; }
+  double break_contact_energy() const { return break_contact_energy_; }  ///< J, cumulative
+
   double elastic_energy() const { return elastic_energy_; }      ///< J, now
   double released_energy() const { return released_energy_; }    ///< J, cumulative
   std::int64_t broken_count() const { return broken_; }            ///< since the start
@@ -101,6 +108,9 @@ class BondSet {
   std::vector<std::int32_t> row_start_i_, bonds_as_i_;
   std::vector<std::int32_t> row_start_j_, bonds_as_j_;
   std::vector<BondBlockTotals> block_totals_;
+  std::vector<std::vector<std::int32_t>> block_broken_pairs_;  ///< per block, this update
+  std::vector<std::int32_t> pairs_broken_now_;
+  double break_contact_energy_ = 0.0;
   double elastic_energy_ = 0.0;
   double released_energy_ = 0.0;
   std::int64_t broken_ = 0;

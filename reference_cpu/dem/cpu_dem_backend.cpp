@@ -428,6 +428,7 @@ void CpuDemSimulation::compute_pair_contacts(double history_dt) {
       pair_rows(a, begin, std::min(n, begin + kBlockSize), history_dt,
                 block_totals[static_cast<std::size_t>(b)]);
     }
+    book_break_contact_energy();
     return;
   }
 #pragma omp parallel for num_threads(threads_) schedule(static)
@@ -435,6 +436,19 @@ void CpuDemSimulation::compute_pair_contacts(double history_dt) {
     const std::size_t begin = static_cast<std::size_t>(b) * kBlockSize;
     pair_rows(a, begin, std::min(n, begin + kBlockSize), history_dt,
               block_totals[static_cast<std::size_t>(b)]);
+  }
+  book_break_contact_energy();
+}
+
+void CpuDemSimulation::book_break_contact_energy() {
+  // A bond that replaced its pair's contact and broke in this step hands the pair to the Hertz
+  // law at its present overlap: the contact's normal elastic energy, exactly as the pair loop
+  // booked it in normal_elastic, appears with no work done for it (docs/theory/bonds.md). The
+  // tangential and rolling springs restart from zero history (cleared while bonded), so they
+  // bring nothing. Bond order: the same sum for any thread count.
+  for (const std::int32_t p : bonds_.pairs_broken_now()) {
+    const PairContribution& c = contributions_[static_cast<std::size_t>(p)];
+    bonds_.add_break_contact_energy(0.4 * c.spring_force * c.overlap);
   }
 }
 
@@ -922,6 +936,7 @@ EnergyReport CpuDemSimulation::energies() const {
   e.tangential_elastic = tangential_elastic_;
   e.bond_elastic = bonds_.elastic_energy();
   e.bond_breakage_work = bonds_.released_energy();
+  e.bond_break_contact_energy = bonds_.break_contact_energy();
   e.broken_bonds = bonds_.broken_count();
   e.boundary_damping_work = boundary_damping_work_;
   e.normal_damping_work = normal_damping_work_;

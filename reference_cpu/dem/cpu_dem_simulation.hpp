@@ -183,6 +183,8 @@ class CpuDemSimulation final : public Backend {
   void update_plane_states();
   /// Contact forces of all pairs; `history_dt` is the step the history advances by (0 at setup).
   void compute_pair_contacts(double history_dt);
+  /// Books the contact energy of the pairs whose bonds broke in this step (after the pair loop).
+  void book_break_contact_energy();
   /// Gather, wall contacts, final kick with `half_step`, full-step powers.
   void gather_and_kick(double history_dt, double half_step);
   /// Contacts with the triangle-mesh walls (before the gather, which adds them); throws on a
