@@ -105,10 +105,12 @@ struct Books {
   double bond_breakage_work = 0.0;
   std::int64_t broken_bonds = 0;
 
+  /// The backend's bond_break_contact_energy (EnergyReport): already in its dissipated() with a
+  /// minus sign, so `residual` closes with it and `dissipated` is net of it.
   double break_contact_energy = 0.0;
 
-  void add(const EnergyReport& start, const EnergyReport& end, double break_energy) {
-    break_contact_energy += break_energy;
+  void add(const EnergyReport& start, const EnergyReport& end) {
+    break_contact_energy += end.bond_break_contact_energy - start.bond_break_contact_energy;
     residual += (end.mechanical() + end.dissipated() - end.work_by_moving_walls) -
                 (start.mechanical() + start.dissipated() - start.work_by_moving_walls);
     dissipated += end.dissipated() - start.dissipated();
@@ -162,14 +164,6 @@ class Sample {
         box_(box),
         dt_(scene.time.step),
         wall_modulus_(wall_modulus) {
-    // A bond that replaces its pair's contact and breaks at an overlap hands the pair back to the
-    // Hertz law at that overlap: the contact's elastic energy (8/15) E* sqrt(R*) delta^(5/2)
-    // enters the books with no work done for it. Tracked so that the ledger can be closed.
-    if (!scene.bonds.list.empty() && !scene.bonds.settings.contact_in_parallel) {
-      intact_.assign(scene.bonds.list.size(), 1);
-      soil_modulus_ =
-          make_pair_properties(scene.materials[0], scene.materials[0], nullptr).effective_youngs_modulus;
-    }
     update_stiffness();
     read_stresses();
   }
@@ -197,7 +191,6 @@ class Sample {
       }
     }
     backend_->advance(1);
-    if (!intact_.empty()) book_breaks();
     for (int k = 0; k < kPlanes; ++k) {
       box_.coordinate[static_cast<std::size_t>(k)] += dt_ * box_.speed[static_cast<std::size_t>(k)];
     }
@@ -207,8 +200,6 @@ class Sample {
   const std::array<double, kPlanes>& stress() const { return stress_; }
   const Box& box() const { return box_; }
   double time_step() const { return dt_; }
-  /// Hertz energy of the pairs whose bonds broke at an overlap, at the step they broke, J.
-  double break_contact_energy() const { return break_contact_energy_; }
   Backend& backend() { return *backend_; }
 
  private:
@@ -236,31 +227,7 @@ class Sample {
     }
   }
 
-  void book_breaks() {
-    const std::int64_t broken = backend_->energies().broken_bonds;
-    if (broken == broken_) return;
-    broken_ = broken;
-    const std::vector<BondSnapshot> bonds = backend_->read_bonds();
-    const ParticleSnapshot s = backend_->read_particles();
-    for (std::size_t k = 0; k < bonds.size(); ++k) {
-      if (!intact_[k] || bonds[k].intact) continue;
-      intact_[k] = 0;
-      const auto i = static_cast<std::size_t>(bonds[k].particle_i);
-      const auto j = static_cast<std::size_t>(bonds[k].particle_j);
-      const double ri = s.particles.radius[i], rj = s.particles.radius[j];
-      const double overlap = ri + rj - norm(s.particles.position[j] - s.particles.position[i]);
-      if (overlap > 0.0) {
-        break_contact_energy_ += (8.0 / 15.0) * soil_modulus_ * std::sqrt(ri * rj / (ri + rj)) *
-                                 std::pow(overlap, 2.5);
-      }
-    }
-  }
-
   std::unique_ptr<Backend> backend_;
-  std::vector<char> intact_;  ///< per bond, while breaks are booked
-  std::int64_t broken_ = 0;
-  double soil_modulus_ = 0.0;
-  double break_contact_energy_ = 0.0;
   Box box_;
   double dt_;
   double wall_modulus_;
@@ -473,7 +440,7 @@ TriaxialResult triaxial_test(const TriaxialSpec& spec) {
   // it is consolidated to sigma_3 again (the bonds take over the contacts' load) and held.
   if (bonded && !bond_first) {
     const EnergyReport end_1 = sample->backend().energies();
-    books.add(ledger_0, end_1, sample->break_contact_energy());
+    books.add(ledger_0, end_1);
     earlier_steps += sample->backend().step_count();
     Scene next = scene;
     next.particles = sample->backend().read_particles().particles;
@@ -568,14 +535,17 @@ TriaxialResult triaxial_test(const TriaxialSpec& spec) {
   out.final_upper = sample->box().upper();
   out.steps = earlier_steps + sample->backend().step_count();
   const EnergyReport ledger = sample->backend().energies();
-  books.add(ledger_0, ledger, sample->break_contact_energy());
+  books.add(ledger_0, ledger);
   out.friction_work = books.friction_work;
   out.rolling_work = books.rolling_work;
   out.bonds_broken = books.broken_bonds;
   out.bond_breakage_work = books.bond_breakage_work;
   out.bond_elastic_end = ledger.bond_elastic;
   out.bond_break_contact_energy = books.break_contact_energy;
-  out.ledger_closure = (books.residual - books.break_contact_energy) / books.dissipated;
+  // The backend books the re-entering contact energy B (EnergyReport::bond_break_contact_energy)
+  // as a negative part of its dissipation; the closure keeps its definition relative to the
+  // dissipation proper, D + B.
+  out.ledger_closure = books.residual / (books.dissipated + books.break_contact_energy);
   out.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;

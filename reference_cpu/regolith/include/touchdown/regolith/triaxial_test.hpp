@@ -161,8 +161,9 @@ struct TriaxialResult {
   /// rolling torques, J: whether the rolling resistance takes part.
   double friction_work = 0.0;
   double rolling_work = 0.0;
-  /// The energy ledger over the test: (E + D - W - E0 - B) / D at the end (E mechanical, D
-  /// dissipated, W the planes' work, B = bond_break_contact_energy); ~0 when the books close.
+  /// The energy ledger over the test: (E + D - W - E0) / (D + B) at the end (E mechanical, D the
+  /// backend's dissipated(), which is net of B, W the planes' work, B = bond_break_contact_energy,
+  /// so D + B is the dissipation proper); ~0 when the books close.
   double ledger_closure = 0.0;
   /// Bonds (0 without): created, broken over the test, per sphere (2 x created / spheres), the
   /// energy released by breakage (in the ledger's dissipation), stored in the intact bonds at the
@@ -181,7 +182,8 @@ struct TriaxialResult {
   double bonding_contact_energy_removed = 0.0;
   /// The Hertz elastic energy of the pairs whose bond (replacing the contact) broke at an
   /// overlap, at the step it broke (J): the contact law takes the pair back at that overlap, so
-  /// this energy enters with no work done for it. The ledger closure books it as a source.
+  /// this energy enters with no work done for it. The backend books it
+  /// (EnergyReport::bond_break_contact_energy, summed over the stages here).
   double bond_break_contact_energy = 0.0;
   double axial_strain_rate = 0.0;     ///< 1/s
   double inertial_number = 0.0;       ///< at sigma_3 with that rate
