@@ -28,6 +28,7 @@ struct BondThreadTerms {
   double released = 0.0;
   double broke = 0.0;
   double max_frequency_squared = 0.0;
+  double break_contact = 0.0;  ///< J: the contact energy that appears at this step's break
 };
 
 TD_HOST_DEVICE TD_INLINE ParallelBondState load_bond_state(const DeviceBonds& b, std::uint32_t k) {
@@ -72,7 +73,8 @@ TD_HOST_DEVICE TD_INLINE void update_bond(const KernelArguments<Real>& a, std::u
   double lever_i = 0.0;
   double lever_j = 0.0;
   const Double4 zero{0.0, 0.0, 0.0, 0.0};
-  if (!bond_kinematics(separation(position_of(pi), position_of(pj), c), pi.w, pj.w,
+  const Vec3 offset = separation(position_of(pi), position_of(pj), c);
+  if (!bond_kinematics(offset, pi.w, pj.w,
                        to_vec3(s.velocity[ki]), to_vec3(s.velocity[kj]),
                        to_vec3(s.angular_velocity[ki]), to_vec3(s.angular_velocity[kj]), kin,
                        lever_i, lever_j)) {
@@ -97,6 +99,29 @@ TD_HOST_DEVICE TD_INLINE void update_bond(const KernelArguments<Real>& a, std::u
     b.torque_j[k] = zero;
     t.released = r.released_energy;
     t.broke = 1.0;
+    if (b.contact_in_parallel == 0u) {
+      // The pair goes back to the Hertz law at this overlap in this step: its normal elastic
+      // energy appears with no work done for it (docs/theory/bonds.md, "Energy"). The
+      // reference books the pair loop's own double; this is the same expression
+      // (sphere_sphere_contact's overlap and R*, then hertz_mindlin.hpp's spring force and
+      // 0.4 F delta), in double in both modes. The tangential and rolling springs restart from
+      // zero history (cleared while bonded), so they bring nothing.
+      SphereContact contact;
+      const Vec3 still{};
+      if (sphere_sphere_contact(offset, pi.w, pj.w, 1.0, 1.0, still, still, still, still,
+                                contact)) {
+        const PairProperties& pair =
+            c.pair_table[static_cast<std::size_t>(o.material_id[ki].x) *
+                             static_cast<std::size_t>(c.material_count) +
+                         static_cast<std::size_t>(o.material_id[kj].x)];
+        const double delta = contact.kinematics.overlap;
+        const double normal_stiffness =
+            2.0 * pair.effective_youngs_modulus *
+            contact_sqrt(contact.kinematics.effective_radius * delta);
+        const double spring_force = (2.0 / 3.0) * normal_stiffness * delta;
+        t.break_contact = 0.4 * spring_force * delta;
+      }
+    }
     return;
   }
   const Vec3 arm = cross(kin.normal, r.shear_force);

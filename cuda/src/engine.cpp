@@ -1348,6 +1348,7 @@ std::vector<double> Engine<Real>::sum_bond_partials(const double* partial, std::
     out[kBondReleased] += p[kBondReleased];
     out[kBondBroken] += p[kBondBroken];
     out[kBondMaxFrequency] = std::max(out[kBondMaxFrequency], p[kBondMaxFrequency]);
+    out[kBondBreakContact] += p[kBondBreakContact];
   }
   return out;
 }
@@ -1792,6 +1793,7 @@ EnergyReport Engine<Real>::energies() const {
     const std::vector<double>& bonds = readback.bond_totals;
     e.bond_elastic = bonds[kBondElastic];
     e.bond_breakage_work = bonds[kBondReleased];
+    e.bond_break_contact_energy = bonds[kBondBreakContact];
     e.broken_bonds = static_cast<std::int64_t>(std::llround(bonds[kBondBroken]));
   }
   return e;

@@ -376,12 +376,14 @@ class HostExecutor final : public Executor<Real> {
         sum.released += t.released;
         sum.broke += t.broke;
         sum.max_frequency_squared = std::max(sum.max_frequency_squared, t.max_frequency_squared);
+        sum.break_contact += t.break_contact;
       }
       double* o = bonds.partial + static_cast<std::size_t>(b) * kBondTermCount;
       o[kBondElastic] = sum.elastic;
       o[kBondReleased] += sum.released;
       o[kBondBroken] += sum.broke;
       o[kBondMaxFrequency] = std::max(o[kBondMaxFrequency], sum.max_frequency_squared);
+      o[kBondBreakContact] += sum.break_contact;
     }
   }
 

@@ -112,7 +112,10 @@ constexpr int kBondElastic = 0;        ///< J, of the last update (overwritten)
 constexpr int kBondReleased = 1;       ///< J, accumulated since the start
 constexpr int kBondBroken = 2;         ///< count, accumulated (exact in double below 2^53)
 constexpr int kBondMaxFrequency = 3;   ///< max of frequency_squared over intact bonds, running max
-constexpr int kBondTermCount = 4;
+/// J, accumulated: the Hertz normal energy of the pairs whose bond (replacing the contact) broke at
+/// an overlap, at the break step (EnergyReport::bond_break_contact_energy).
+constexpr int kBondBreakContact = 4;
+constexpr int kBondTermCount = 5;
 
 /// One boundary particle's Lysmer-Kuhlemeyer entry for one absorbing plane.
 struct AbsorbingEntry {

@@ -216,7 +216,8 @@ __global__ void __launch_bounds__(kBlockSize) bond_kernel(const KernelArguments<
   if (k < bonds.count) {
     update_bond(a, a.control->state_parity, a.control->list_parity, dt, k, t);
   }
-  double v[kBondTermCount] = {t.elastic, t.released, t.broke, t.max_frequency_squared};
+  double v[kBondTermCount] = {t.elastic, t.released, t.broke, t.max_frequency_squared,
+                              t.break_contact};
   block_reduce<kBondTermCount, kBondMaxFrequency>(v);
   if (threadIdx.x == 0) {
     double* o = bonds.partial + static_cast<std::size_t>(blockIdx.x) * kBondTermCount;
@@ -224,6 +225,7 @@ __global__ void __launch_bounds__(kBlockSize) bond_kernel(const KernelArguments<
     o[kBondReleased] += v[kBondReleased];
     o[kBondBroken] += v[kBondBroken];
     o[kBondMaxFrequency] = fmax(o[kBondMaxFrequency], v[kBondMaxFrequency]);
+    o[kBondBreakContact] += v[kBondBreakContact];
   }
 }
 

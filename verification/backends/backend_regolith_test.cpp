@@ -267,6 +267,8 @@ class RegolithEquivalence : public testing::TestWithParam<Param> {
     energy("tangential elastic", et.tangential_elastic, er.tangential_elastic);
     energy("bond elastic", et.bond_elastic, er.bond_elastic);
     energy("bond breakage work", et.bond_breakage_work, er.bond_breakage_work);
+    energy("bond break contact energy", et.bond_break_contact_energy,
+           er.bond_break_contact_energy);
     energy("boundary damping work", et.boundary_damping_work, er.boundary_damping_work);
     energy("normal damping work", et.normal_damping_work, er.normal_damping_work);
     energy("tangential damping work", et.tangential_damping_work, er.tangential_damping_work);
@@ -282,10 +284,12 @@ class RegolithEquivalence : public testing::TestWithParam<Param> {
     EXPECT_EQ(static_cast<std::int64_t>(bt.size()) - intact_t, et.broken_bonds);
     EXPECT_EQ(static_cast<std::int64_t>(br.size()) - intact_r, er.broken_bonds);
     std::printf("  bonds %zu, broken %lld (reference %lld), bond elastic %.6e J (%.6e), "
-                "released %.6e J (%.6e), boundary damping %.6e J (%.6e)\n",
+                "released %.6e J (%.6e), break contact energy %.6e J (%.6e), boundary damping "
+                "%.6e J (%.6e)\n",
                 br.size(), static_cast<long long>(et.broken_bonds),
                 static_cast<long long>(er.broken_bonds), et.bond_elastic, er.bond_elastic,
-                et.bond_breakage_work, er.bond_breakage_work, et.boundary_damping_work,
+                et.bond_breakage_work, er.bond_breakage_work, et.bond_break_contact_energy,
+                er.bond_break_contact_energy, et.boundary_damping_work,
                 er.boundary_damping_work);
 
     const ContactStatistics sr = reference_->contact_statistics();
