@@ -31,7 +31,7 @@ struct BackendOptions {
 };
 
 /// Energies (J) at the current time, and cumulative dissipated work since the start (J, >= 0 up to
-/// round-off). The balance E(t) + dissipated(t) - work_by_walls(t) = E(0) must close (see
+/// round-off, except that dissipated() is net of bond_break_contact_energy). The balance E(t) + dissipated(t) - work_by_walls(t) = E(0) must close (see
 /// docs/theory/dem.md for how each term is measured).
 struct EnergyReport {
   double translational_kinetic = 0.0;
