@@ -206,7 +206,7 @@ std::size_t BondSet::memory_bytes() const {
          state_.capacity() * sizeof(ParallelBondState) +
          (effective_mass_.capacity() + frequency_squared_.capacity()) * sizeof(double) +
          pair_of_bond_.capacity() * sizeof(std::int32_t) + bonded_pair_.capacity() +
-         restored_.capacity() +
+         restored_.capacity() + pairs_broken_now_.capacity() * sizeof(std::int32_t) +
          contribution_.capacity() * sizeof(BondContribution) +
          (row_start_i_.capacity() + bonds_as_i_.capacity() + row_start_j_.capacity() +
           bonds_as_j_.capacity()) *
