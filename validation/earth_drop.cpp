@@ -639,10 +639,11 @@ int run(const Options& o) {
                       "buffer_crush_work_J: {:.1f}\nsoil_dissipated_J: {:.1f}\nsoil_mechanical_gain_J: {:.1f}\n",
                       lander_ke0, lander_e0, lander_e_end, crush, soil_dissipated, soil_mech_gain);
   text += fmt::format("soil_damping_J: {:.1f}\nsoil_friction_J: {:.1f}\nbond_breakage_J: {:.1f}\n"
-                      "boundary_absorbed_J: {:.1f}\nbroken_bonds: {}\n",
+                      "bond_break_contact_J: {:.1f}\nboundary_absorbed_J: {:.1f}\nbroken_bonds: {}\n",
                       es.normal_damping_work + es.tangential_damping_work - e_start.normal_damping_work -
                           e_start.tangential_damping_work,
                       es.friction_work - e_start.friction_work, es.bond_breakage_work - e_start.bond_breakage_work,
+                      es.bond_break_contact_energy - e_start.bond_break_contact_energy,
                       es.boundary_damping_work - e_start.boundary_damping_work, es.broken_bonds);
   text += fmt::format("max_particle_overlap_ratio_sampled: {:.3f}\n", max_overlap_seen);
   const coupling::LandingEnergies& le = last.energies;

@@ -35,7 +35,11 @@ DISSIPATION = [
     "bond_breakage_work",
     "boundary_damping_work",
 ]
-ELASTIC = ["normal_elastic_energy", "tangential_elastic_energy", "bond_elastic_energy"]
+ELASTIC = ["normal_elastic_energy", "tangential_elastic_energy", "bond_elastic_energy",
+           "rolling_elastic_energy"]
+# Contact energy that appears when a bond breaks at an overlap: it enters the dissipated sum with a
+# minus sign, as in EnergyReport::dissipated() (docs/theory/bonds.md, "Energy").
+APPEARED = ["bond_break_contact_energy"]
 
 
 def _sum(h: Dict[str, np.ndarray], names: List[str]) -> np.ndarray:
@@ -59,7 +63,7 @@ def plot_energies(h: Dict[str, np.ndarray], title: str, path: Path, written: Lis
     kinetic = h["translational_kinetic_energy"] + h["rotational_kinetic_energy"]
     potential = h["gravitational_potential_energy"] - h["gravitational_potential_energy"][0]
     elastic = _sum(h, ELASTIC)
-    dissipated = _sum(h, DISSIPATION)
+    dissipated = _sum(h, DISSIPATION) - _sum(h, APPEARED)
     figure, (top, bottom) = plt.subplots(2, 1, figsize=(8, 7), sharex=True,
                                          gridspec_kw={"height_ratios": [3, 1]})
     top.plot(t, kinetic, label="kinetic (translational + rotational)")
