@@ -161,24 +161,9 @@ Scene make_scene(const Case& c) {
   return scene;
 }
 
-struct Param {
-  Target target;
-  Case scene;
-};
+using Param = TargetCase<Case>;
 
-void PrintTo(const Param& p, std::ostream* os) { *os << p.target.name << " " << p.scene.name; }
-
-std::vector<Param> params() {
-  std::vector<Param> out;
-  for (const Target& t : targets_of_this_build()) {
-    for (const Case& c : cases()) out.push_back({t, c});
-  }
-  return out;
-}
-
-std::string param_name(const testing::TestParamInfo<Param>& info) {
-  return info.param.target.name + "_" + info.param.scene.name;
-}
+std::vector<Param> params() { return target_cases(cases()); }
 
 /// Double: bitwise in the emulation; on the device 1e-12 (the contract; the other bond
 /// cross-checks measured 0 ulps there). Mixed: one step from the restart within 1e-6, the
@@ -306,7 +291,7 @@ TEST_P(BondRestartEquivalence, RestartMatchesReferenceRestart) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Targets, BondRestartEquivalence, testing::ValuesIn(params()),
-                         param_name);
+                         TargetCaseName());
 
 /// Case 2: the bonded blocks (every force a bond force) restarted on the backend under test.
 class BondRestartContinuity : public testing::TestWithParam<Target> {};

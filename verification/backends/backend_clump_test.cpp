@@ -193,12 +193,7 @@ std::vector<Case> cases() {
           {"free_rotor", &free_rotor, {1, 499, 1500}}};
 }
 
-struct Param {
-  Target target;
-  Case scene;
-};
-
-void PrintTo(const Param& p, std::ostream* os) { *os << p.target.name << " " << p.scene.name; }
+using Param = TargetCase<Case>;
 
 std::vector<Param> params() {
   std::vector<Param> out;
@@ -214,10 +209,6 @@ std::vector<Param> params() {
     }
   }
   return out;
-}
-
-std::string param_name(const testing::TestParamInfo<Param>& info) {
-  return info.param.target.name + "_" + info.param.scene.name;
 }
 
 std::string target_name(const testing::TestParamInfo<Target>& target) {
@@ -432,7 +423,8 @@ TEST_P(ClumpEquivalence, MatchesTheReferenceThroughTheRun) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Targets, ClumpEquivalence, testing::ValuesIn(params()), param_name);
+INSTANTIATE_TEST_SUITE_P(Targets, ClumpEquivalence, testing::ValuesIn(params()),
+                         TargetCaseName());
 
 // ---------------------------------------------------------------------------------------------
 // What is refused

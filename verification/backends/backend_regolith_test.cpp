@@ -171,24 +171,9 @@ Scene make_scene(const Case& c) {
   return scene;
 }
 
-struct Param {
-  Target target;
-  Case scene;
-};
+using Param = TargetCase<Case>;
 
-void PrintTo(const Param& p, std::ostream* os) { *os << p.target.name << " " << p.scene.name; }
-
-std::vector<Param> params() {
-  std::vector<Param> out;
-  for (const Target& t : targets_of_this_build()) {
-    for (const Case& c : cases()) out.push_back({t, c});
-  }
-  return out;
-}
-
-std::string param_name(const testing::TestParamInfo<Param>& info) {
-  return info.param.target.name + "_" + info.param.scene.name;
-}
+std::vector<Param> params() { return target_cases(cases()); }
 
 class RegolithEquivalence : public testing::TestWithParam<Param> {
  protected:
@@ -394,7 +379,8 @@ TEST_P(RegolithEquivalence, ContactInParallelAddsTheContactsOfBondedPairs) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Targets, RegolithEquivalence, testing::ValuesIn(params()), param_name);
+INSTANTIATE_TEST_SUITE_P(Targets, RegolithEquivalence, testing::ValuesIn(params()),
+                         TargetCaseName());
 
 }  // namespace
 }  // namespace touchdown::backend_tests

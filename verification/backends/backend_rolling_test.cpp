@@ -127,24 +127,9 @@ std::vector<Case> cases() {
   return out;
 }
 
-struct Param {
-  Target target;
-  Case scene;
-};
+using Param = TargetCase<Case>;
 
-void PrintTo(const Param& p, std::ostream* os) { *os << p.target.name << " " << p.scene.name; }
-
-std::vector<Param> params() {
-  std::vector<Param> out;
-  for (const Target& t : targets_of_this_build()) {
-    for (const Case& c : cases()) out.push_back({t, c});
-  }
-  return out;
-}
-
-std::string param_name(const testing::TestParamInfo<Param>& info) {
-  return info.param.target.name + "_" + info.param.scene.name;
-}
+std::vector<Param> params() { return target_cases(cases()); }
 
 std::string target_name(const testing::TestParamInfo<Target>& target) {
   return target.param.name;
@@ -278,7 +263,8 @@ TEST_P(ElasticPlasticRolling, RerunIsBitwiseIdentical) {
   EXPECT_EQ(first_energy.rolling_elastic, again->energies().rolling_elastic);
 }
 
-INSTANTIATE_TEST_SUITE_P(Targets, ElasticPlasticRolling, testing::ValuesIn(params()), param_name);
+INSTANTIATE_TEST_SUITE_P(Targets, ElasticPlasticRolling, testing::ValuesIn(params()),
+                         TargetCaseName());
 
 /// One sphere resting on the floor at its static overlap under gravity, spinning about x, without
 /// sliding friction: the rolling spring reaches its cap mu_r R f_n (R* = r against a plane) within

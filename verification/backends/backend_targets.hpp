@@ -29,6 +29,37 @@ inline void PrintTo(const Target& target, std::ostream* os) { *os << target.name
 /// The targets this test binary checks: the host emulation (CI) or the device (label gpu).
 std::vector<Target> targets_of_this_build();
 
+/// One parameter of a cross-backend suite: a target and one of the suite's named cases (a type
+/// with a `name`), printed and named "target case".
+template <class Case>
+struct TargetCase {
+  Target target;
+  Case scene;
+};
+
+template <class Case>
+void PrintTo(const TargetCase<Case>& p, std::ostream* os) {
+  *os << p.target.name << " " << p.scene.name;
+}
+
+/// Every target of this build with every case, targets outermost.
+template <class Case>
+std::vector<TargetCase<Case>> target_cases(const std::vector<Case>& cases) {
+  std::vector<TargetCase<Case>> out;
+  for (const Target& t : targets_of_this_build()) {
+    for (const Case& c : cases) out.push_back({t, c});
+  }
+  return out;
+}
+
+/// GoogleTest's test name of a TargetCase parameter: target_case.
+struct TargetCaseName {
+  template <class Info>
+  std::string operator()(const Info& info) const {
+    return info.param.target.name + "_" + info.param.scene.name;
+  }
+};
+
 /// Why `target` cannot run here ("" when it can): the device targets need a usable GPU.
 std::string skip_reason(const Target& target);
 
