@@ -66,6 +66,10 @@ if(TARGET touchdown_coupling AND TARGET touchdown_regolith)
     target_link_libraries(coupling_implicit_exchange_cost_study PRIVATE touchdown_coupling
                           touchdown_regolith touchdown_lander touchdown_warnings)
     target_include_directories(coupling_implicit_exchange_cost_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+    # Not a test: each lander structure's restart / trial / step time (docs/landing.md).
+    add_executable(coupling_structure_step_cost_study structure_step_cost_study.cpp)
+    target_link_libraries(coupling_structure_step_cost_study PRIVATE touchdown_coupling
+                          touchdown_lander touchdown_warnings)
   endif()
 endif()
 if(TARGET touchdown_coupling AND TARGET touchdown_regolith)
