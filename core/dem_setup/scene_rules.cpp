@@ -79,10 +79,6 @@ void validate_clumps(Scene& scene) {
   if (scene.bonds.any()) {
     reject("clumps: the CPU reference runs clumps without parallel bonds (bonds)");
   }
-  if (!scene.absorbing_boundary.planes.empty()) {
-    reject("clumps: the CPU reference runs clumps without absorbing planes "
-           "(absorbing_boundary.planes)");
-  }
   if (c.integration_columns < 8) {
     reject(fmt::format("clumps.integration_columns = {} must be >= 8", c.integration_columns));
   }
@@ -169,6 +165,17 @@ void validate_clumps(Scene& scene) {
       }
     }
   }
+}
+
+/// The CUDA backend's clump kernel books its members' contact powers but not the absorbing
+/// planes' (their dashpot and static-reaction powers would be lost from the ledger), and sets the
+/// planes up from the members' own sphere masses (a clump's overlap counted twice in the bulk
+/// density): refused there until it does; the CPU reference runs the combination.
+void refuse_clumps_with_absorbing_planes(const Scene& scene, const std::string& backend) {
+  if (scene.clumps.bodies.empty() || scene.absorbing_boundary.planes.empty()) return;
+  reject(fmt::format("clumps: {} clumps with absorbing planes (absorbing_boundary.planes): the {} "
+                     "runs clumps only without them; the CPU reference runs both",
+                     scene.clumps.bodies.size(), backend));
 }
 
 }  // namespace touchdown::dem_setup

@@ -207,6 +207,7 @@ Scene checked_scene(const Scene& input) {
   check_periodic_box(scene, effective_skin(scene));
   check_planes(scene);
   dem_setup::validate_clumps(scene);  // after the particles: it reads their arrays
+  dem_setup::refuse_clumps_with_absorbing_planes(scene, "CUDA backend");
   // Bonds, absorbing planes, triangle-mesh walls and capsule chains are validated where they are
   // set up (bond_setup.cpp, engine.cpp), with the reference's rules and messages.
   return scene;

@@ -127,6 +127,22 @@ void CpuDemSimulation::set_up_clumps(const Scene& scene) {
   clump_kick_blocks_.resize(clump_blocks_.size());
 }
 
+std::vector<double> CpuDemSimulation::mass_shares() const {
+  std::vector<double> out = mass_;
+  for (const ClumpBody& body : clump_bodies_) {
+    double sum = 0.0;
+    for (std::int32_t k = 0; k < body.count; ++k) {
+      const double r = radius_[static_cast<std::size_t>(body.first + k)];
+      sum += r * r * r;
+    }
+    for (std::int32_t k = 0; k < body.count; ++k) {
+      const auto i = static_cast<std::size_t>(body.first + k);
+      out[i] = body.mass * (radius_[i] * radius_[i] * radius_[i] / sum);
+    }
+  }
+  return out;
+}
+
 void CpuDemSimulation::place_members(const ClumpBody& body) {
   const Matrix33 r = rotation_matrix(body.orientation);
   const Vec3 w = angular_velocity_of(r, body.inverse_moments, body.angular_momentum);
@@ -212,6 +228,10 @@ void CpuDemSimulation::kick_clumps(double half_step) {
         totals.normal_damping_rate -= dot(m.damping_force, v);
         totals.tangential_rate -= dot(m.tangential_force, v) + dot(m.tangential_torque, w);
         totals.rolling_rate -= dot(m.rolling_torque, w);
+        // Absorbing planes (at rest): the dashpots' power is dissipated, the static reactions'
+        // is work by the walls, as for a free sphere (gather_rows).
+        totals.boundary_damping_rate -= dot(m.boundary_dashpot, v);
+        totals.wall_power += dot(m.boundary_reaction, v);
       }
       if (totals.first_non_finite < 0 &&
           !all_finite(component_sum(f) + component_sum(t) + component_sum(body.velocity) +

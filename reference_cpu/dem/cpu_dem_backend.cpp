@@ -88,7 +88,9 @@ CpuDemSimulation::CpuDemSimulation(const Scene& input, const BackendOptions& opt
   }
   set_up_clumps(scene);  // members: the clump's mass, rigid positions and velocities (clump_motion.cpp)
   bonds_ = BondSet(scene, mass_, images_, threads_);
-  absorbing_ = AbsorbingBoundarySet(scene, mass_, pair_table_, bonds_, images_);
+  // The planes' bulk density sums the masses: a clump counts once (mass_ holds its M per member).
+  absorbing_ = AbsorbingBoundarySet(scene, clump_bodies_.empty() ? mass_ : mass_shares(),
+                                    pair_table_, bonds_, images_);
   kick_blocks_.resize(block_count());
   pair_blocks_.resize(block_count());
   gather_blocks_.resize(block_count());
@@ -628,7 +630,8 @@ void gather_rows(const GatherArrays a, std::size_t begin, std::size_t end, doubl
     a.torque[i] = t;
     if (member) {
       // Kicked with its clump; the power terms follow with the rigid velocities.
-      a.member_loads[i] = {f, t, damping_force, tangential_force, tangential_torque, rolling_torque};
+      a.member_loads[i] = {f, t, damping_force, tangential_force, tangential_torque, rolling_torque,
+                           boundary.dashpot, boundary.reaction};
       continue;
     }
     const Vec3 v = a.velocity[i] + (half_step * a.inverse_mass[i]) * f;
@@ -746,6 +749,8 @@ void CpuDemSimulation::gather_and_kick(double history_dt, double half_step) {
     normal_damping_rate += cb.normal_damping_rate;
     tangential_rate += cb.tangential_rate;
     rolling_rate += cb.rolling_rate;
+    wall_power += cb.wall_power;                        // absorbing planes' F_0 on members
+    boundary_damping_rate += cb.boundary_damping_rate;  // and their dashpots
     if (first_non_finite < 0) first_non_finite = cb.first_non_finite;
   }
   for (std::size_t k = 0; k < plane_count; ++k) {

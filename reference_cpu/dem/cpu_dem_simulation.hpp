@@ -135,6 +135,8 @@ struct MemberLoads {
   Vec3 tangential_force;
   Vec3 tangential_torque;
   Vec3 rolling_torque;
+  Vec3 boundary_dashpot;   ///< absorbing planes' dashpot forces on the member (in `force`), N
+  Vec3 boundary_reaction;  ///< absorbing planes' static reactions F_0 on it (in `force`), N
 };
 
 class CpuDemSimulation final : public Backend {
@@ -201,6 +203,10 @@ class CpuDemSimulation final : public Backend {
   /// Sets the members' positions, velocities and spins from body c.
   void place_members(const ClumpBody& body);
   void set_up_clumps(const Scene& scene);
+  /// Each particle's share of the bed's mass: a free sphere's own, a clump member's part of its
+  /// clump's (M r_k^3 / sum r^3, so a clump counts once; mass_ holds M for every member). The
+  /// absorbing planes' bulk density sums it.
+  std::vector<double> mass_shares() const;
   /// " (member m of clumps.bodies[c])" for a member, "" otherwise.
   std::string clump_note(std::int64_t particle) const;
   void check_blow_up() const;

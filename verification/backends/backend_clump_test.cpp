@@ -464,6 +464,35 @@ TEST_P(ClumpRefusal, CombinationsTheReferenceRefusesAreRefusedWithTheKeyNamed) {
   }
 }
 
+/// Clumps with absorbing planes: the reference runs them (dem_clump_boundary_test); the CUDA
+/// backend's clump kernel does not book the planes' powers, so it refuses them, naming the key.
+TEST_P(ClumpRefusal, AbsorbingPlanesWithClumpsRunOnTheReferenceAndAreRefusedHere) {
+  if (const std::string reason = skip_reason(GetParam()); !reason.empty()) GTEST_SKIP() << reason;
+  Scene s = free_rotor();
+  Plane floor;
+  floor.name = "floor";
+  floor.normal = {0.0, 0.0, 1.0};
+  double lowest = s.particles.position[0].z - s.particles.radius[0];
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    lowest = std::min(lowest, s.particles.position[i].z - s.particles.radius[i]);
+  }
+  floor.point = {0.0, 0.0, lowest};  // touching the lowest member: a boundary particle
+  s.planes.push_back(floor);
+  s.absorbing_boundary.planes = {0};
+  s.absorbing_boundary.p_wave_speed = 100.0;
+  s.absorbing_boundary.s_wave_speed = 50.0;
+  BackendOptions options;
+  options.threads = 1;
+  EXPECT_NO_THROW(make_cpu_dem_backend(s, options));
+  try {
+    make_target(GetParam(), s);
+    ADD_FAILURE() << "accepted";
+  } catch (const InvalidSceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("absorbing_boundary.planes"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("CUDA backend"), std::string::npos) << e.what();
+  }
+}
+
 /// A blow-up of a clump member names the clump, as the reference's (dem_clump_test's
 /// ABlowUpNamesTheClump scene: a clump driven into a plane at 30 m/s with a step near the
 /// Rayleigh step).

@@ -58,6 +58,9 @@ touchdown_add_test(NAME dem_plane_velocity_test SOURCES plane_velocity_test.cpp
 # Rigid multi-sphere clumps: mass properties, free rotor, drop, sphere equivalences, exclusions.
 touchdown_add_test(NAME dem_clump_test SOURCES clump_test.cpp
                    LIBS touchdown_dem_test_support)
+# Clumps against an absorbing plane, a moving triangle dish and a moving capsule chain.
+touchdown_add_test(NAME dem_clump_boundary_test SOURCES clump_boundary_test.cpp
+                   LIBS touchdown_dem_test_support)
 # Clump beds from the bed generator (reference_cpu/regolith).
 if(TARGET touchdown_regolith)
   touchdown_add_test(NAME dem_clump_bed_test SOURCES clump_bed_test.cpp LIBS touchdown_regolith)

@@ -5,6 +5,7 @@
 /// bodies, and their members as the particles say). Host only; both throw InvalidSceneError
 /// naming the key.
 
+#include <string>
 #include <vector>
 
 #include "touchdown/scene.hpp"
@@ -16,9 +17,13 @@ namespace touchdown::dem_setup {
 /// `used_by_particles[m]`: material m is some particle's.
 void validate_rolling_models(const Scene& scene, const std::vector<bool>& used_by_particles);
 
-/// Clumps (docs/theory/dem.md, "Clumps"): no periodic axes, bonds or absorbing planes with them;
-/// templates and bodies well formed; the members where the pose puts them and moving rigidly with
-/// it. Normalises each body's orientation. Call after the particles' own checks.
+/// Clumps (docs/theory/dem.md, "Clumps"): no periodic axes or bonds with them; templates and
+/// bodies well formed; the members where the pose puts them and moving rigidly with it.
+/// Normalises each body's orientation. Call after the particles' own checks.
 void validate_clumps(Scene& scene);
+
+/// Refuses clumps together with absorbing planes, naming `backend` (one that does not run the
+/// combination: the CUDA backend; the CPU reference runs it).
+void refuse_clumps_with_absorbing_planes(const Scene& scene, const std::string& backend);
 
 }  // namespace touchdown::dem_setup
