@@ -152,6 +152,10 @@ class Backend {
   /// as Scene::Clump records (template origin, orientation, the origin's velocity, the spin), so
   /// that a settled state can be written back into a scene. A backend without clumps returns none.
   virtual std::vector<Clump> read_clumps() const { return {}; }
+  /// The same clumps' exact integrator state (centre of mass, body frame, centre velocity,
+  /// angular momentum), which a restart gives back as Clump::body_state to continue bitwise
+  /// (read_clumps() goes through the template frame, which rounds). None without clumps.
+  virtual std::vector<ClumpBodyState> read_clump_body_states() const { return {}; }
   /// Changes the translation velocity of plane `plane` (index into Scene::planes), m/s: from the
   /// next step on the plane moves on from its current position at `velocity` (the position stays
   /// continuous; Plane::velocity of the scene is only its initial velocity). For servo-controlled

@@ -183,6 +183,18 @@ struct ClumpTemplate {
 /// with radius scale * member_radii[k] and centre position + R(orientation) scale *
 /// member_offsets[k]; their velocities and spins follow the rigid motion. Pairs within one clump
 /// never interact. include/touchdown/clump_pose.hpp appends a clump and its members consistently.
+/// A clump's state as the integrators hold it (docs/theory/dem.md, "Clumps"): the centre of mass,
+/// the principal (body) frame, the centre's velocity and the angular momentum. A pose given as a
+/// Clump record (template origin and frame) goes through the principal axes and the inertia on
+/// its way in, which rounds; a restart that must continue bitwise gives this state too
+/// (Backend::read_clump_body_states, the run files' clumps group).
+struct ClumpBodyState {
+  Vec3 centre_of_mass;              ///< m
+  mbd::Quaternion body_orientation; ///< principal (body) frame -> space, unit
+  Vec3 centre_velocity;             ///< m/s
+  Vec3 angular_momentum;            ///< about the centre of mass, space frame, kg m^2/s
+};
+
 struct Clump {
   int template_index = 0;
   std::int64_t first_particle = 0;
@@ -191,6 +203,10 @@ struct Clump {
   mbd::Quaternion orientation;  ///< template frame -> space (unit quaternion, mbd's type)
   Vec3 velocity;             ///< of the template's origin, m/s
   Vec3 angular_velocity;     ///< space frame, rad/s
+  /// The integrators' exact state, when given (a restart): the backends take it instead of
+  /// deriving it from the pose and motion above, which it must agree with to rounding (refused
+  /// otherwise, naming clumps.bodies[c].body_state). None: derived from the record.
+  std::optional<ClumpBodyState> body_state;
 };
 
 struct ClumpSet {
