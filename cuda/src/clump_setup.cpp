@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include "touchdown/clump_pose.hpp"
+#include "touchdown/dem_setup/clump_body_state.hpp"
 #include "touchdown/reference_cpu/clump_mass_properties.hpp"
 
 namespace touchdown::cuda_dem {
@@ -62,6 +63,19 @@ HostClumps make_host_clumps(const Scene& scene) {
     const Vec3 w_body = r.transpose_times(in.angular_velocity);
     body.angular_momentum = r * Vec3{principal_moments.x * w_body.x, principal_moments.y * w_body.y,
                                      principal_moments.z * w_body.z};
+    if (in.body_state) {
+      // A restart: the integrator's own state, checked against the record (the reference's rule).
+      const ClumpBodyState exact = dem_setup::take_clump_body_state(
+          {body.position, orientation, body.velocity, body.angular_momentum}, in,
+          s * mp.bounding_radius, principal_moments.z, fmt::format("clumps.bodies[{}]", c));
+      body.position = exact.centre_of_mass;
+      body.orientation[0] = exact.body_orientation.w;
+      body.orientation[1] = exact.body_orientation.x;
+      body.orientation[2] = exact.body_orientation.y;
+      body.orientation[3] = exact.body_orientation.z;
+      body.velocity = exact.centre_velocity;
+      body.angular_momentum = exact.angular_momentum;
+    }
     for (std::int32_t k = 0; k < body.count; ++k) {
       const auto i = static_cast<std::size_t>(body.first + k);
       out.clump_of[i] = static_cast<std::int32_t>(c);
@@ -83,6 +97,18 @@ PlacedMember place_member(const DeviceClumpBody& body, const Vec3& body_offset) 
   m.velocity = body.velocity + cross(w, m.arm);
   m.angular_velocity = w;
   return m;
+}
+
+std::vector<ClumpBodyState> clump_body_states(const std::vector<DeviceClumpBody>& now) {
+  std::vector<ClumpBodyState> out;
+  out.reserve(now.size());
+  for (const DeviceClumpBody& body : now) {
+    out.push_back({body.position,
+                   {body.orientation[0], body.orientation[1], body.orientation[2], body.orientation[3]},
+                   body.velocity,
+                   body.angular_momentum});
+  }
+  return out;
 }
 
 std::vector<Clump> clumps_as_scene(const HostClumps& clumps,

@@ -44,4 +44,7 @@ PlacedMember place_member(const DeviceClumpBody& body, const Vec3& body_offset);
 std::vector<Clump> clumps_as_scene(const HostClumps& clumps,
                                    const std::vector<DeviceClumpBody>& now);
 
+/// The device bodies' exact state (the reference's read_clump_body_states).
+std::vector<ClumpBodyState> clump_body_states(const std::vector<DeviceClumpBody>& now);
+
 }  // namespace touchdown::cuda_dem

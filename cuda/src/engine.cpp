@@ -75,6 +75,7 @@ class Engine final : public EngineBase {
                           const std::vector<Vec3>& angular_velocities) override;
   std::vector<CapsuleContactForce> capsule_contacts() const override;
   std::vector<Clump> read_clumps() const override;
+  std::vector<ClumpBodyState> read_clump_body_states() const override;
   std::size_t device_bytes() const override { return executor_->bytes_allocated(); }
   int neighbour_capacity() const override { return static_cast<int>(constants_.capacity); }
 
@@ -1758,6 +1759,14 @@ std::vector<Clump> Engine<Real>::read_clumps() const {
   std::vector<DeviceClumpBody> now(clumps_.bodies.size());
   executor_->download(now.data(), constants_.clumps.bodies, now.size() * sizeof(DeviceClumpBody));
   return clumps_as_scene(clumps_, now);
+}
+
+template <typename Real>
+std::vector<ClumpBodyState> Engine<Real>::read_clump_body_states() const {
+  if (clumps_.empty()) return {};
+  std::vector<DeviceClumpBody> now(clumps_.bodies.size());
+  executor_->download(now.data(), constants_.clumps.bodies, now.size() * sizeof(DeviceClumpBody));
+  return clump_body_states(now);
 }
 
 template <typename Real>

@@ -7,6 +7,7 @@
 #include <fmt/core.h>
 
 #include "cpu_dem_simulation.hpp"
+#include "touchdown/dem_setup/clump_body_state.hpp"
 #include "touchdown/reference_cpu/clump_mass_properties.hpp"
 
 namespace touchdown {
@@ -108,6 +109,17 @@ void CpuDemSimulation::set_up_clumps(const Scene& scene) {
     body.angular_momentum =
         r * Vec3{body.principal_moments.x * w_body.x, body.principal_moments.y * w_body.y,
                  body.principal_moments.z * w_body.z};
+    if (in.body_state) {
+      // A restart: the state the integrator had, not its rounding through the template frame
+      // (checked to agree with the record; dem_setup/clump_body_state.hpp).
+      const ClumpBodyState exact = dem_setup::take_clump_body_state(
+          {body.position, body.orientation, body.velocity, body.angular_momentum}, in,
+          s * mp.bounding_radius, body.principal_moments.z, fmt::format("clumps.bodies[{}]", c));
+      body.position = exact.centre_of_mass;
+      body.orientation = exact.body_orientation;
+      body.velocity = exact.centre_velocity;
+      body.angular_momentum = exact.angular_momentum;
+    }
     for (std::int32_t k = 0; k < body.count; ++k) {
       const auto i = static_cast<std::size_t>(body.first + k);
       clump_of_[i] = static_cast<std::int32_t>(c);
@@ -271,6 +283,15 @@ std::vector<ClumpState> CpuDemSimulation::clump_states() const {
     s.position = body.position - centre_arm;
     s.origin_velocity = body.velocity - cross(s.angular_velocity, centre_arm);
     out.push_back(s);
+  }
+  return out;
+}
+
+std::vector<ClumpBodyState> CpuDemSimulation::read_clump_body_states() const {
+  std::vector<ClumpBodyState> out;
+  out.reserve(clump_bodies_.size());
+  for (const ClumpBody& body : clump_bodies_) {
+    out.push_back({body.position, body.orientation, body.velocity, body.angular_momentum});
   }
   return out;
 }

@@ -166,6 +166,7 @@ class CpuDemSimulation final : public Backend {
   }
   std::vector<BondSnapshot> read_bonds() const override { return bonds_.snapshot(); }
   std::vector<Clump> read_clumps() const override;
+  std::vector<ClumpBodyState> read_clump_body_states() const override;
   /// Backend::set_plane_velocity: the plane moves on from its current point at `velocity`; the
   /// ledger's rates at the current step are re-taken with the new velocity, so that the
   /// trapezoid over the next step books the work of the plane as it now moves.
