@@ -27,6 +27,14 @@
 // rolling resistance (a constant-torque model has no static rest state) and it is switched on for
 // the landing; the bed cache is therefore shared with the bonded runs. A pad that reaches the
 // floor stops the run with a diagnosis (exit code 4, summary written up to then).
+//
+// --grain dimer|tetra [--member-spacing S] makes the soil of rigid multi-sphere clumps (the
+// options and meaning of touchdown_triaxial: member spheres of the drawn radius, centres S radii
+// apart; dimer aspect (S + 2) / 2, tetra a regular tetrahedron of edge S), deposited by the bed
+// generator (BedSpec::clump_shape). Clumps run without bonds (--no-bonds) and, on the CUDA
+// backend, without absorbing planes. --level removes whole clumps; the bed cache of a clump bed
+// holds the clumps' poses under its own file tag and key (grain and spacing), so it is never read
+// as a sphere bed or as another grain's.
 
 #include <algorithm>
 #include <array>
@@ -36,6 +44,7 @@
 #include <cstdio>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,12 +52,14 @@
 #include <fmt/format.h>
 
 #include "touchdown/backend.hpp"
+#include "touchdown/clump_pose.hpp"
 #include "touchdown/coupling/lander_landing.hpp"
 #include "touchdown/errors.hpp"
 #include "touchdown/lander/lander_model.hpp"
 #include "touchdown/regolith/bed_generator.hpp"
 #include "touchdown/regolith/bed_statistics.hpp"
 #include "touchdown/regolith/bond_creation.hpp"
+#include "touchdown/reference_cpu/clump_mass_properties.hpp"
 #include "touchdown/stable_time_step.hpp"
 
 namespace {
@@ -93,6 +104,10 @@ struct Options {
   std::string rolling_model = "constant_torque";
   bool bonds = true;
   bool absorbing = true;
+  /// Grain shape (as touchdown_triaxial): sphere (default), dimer or tetra clumps of the drawn
+  /// radius, member centres member_spacing radii apart.
+  std::string grain = "sphere";
+  double member_spacing = 1.0;
   // The domain: one bed under the whole lander.
   double margin = 0.5;  ///< m of bed beyond the footpad rims on every side
   double depth = 0.8;   ///< m
@@ -168,6 +183,42 @@ lander::LanderFidelity parse_fidelity(const std::string& name) {
   throw InvalidSceneError("--fidelity " + name + ": rigid, rigid_with_buffers or flexible");
 }
 
+/// The clump template of --grain (touchdown_triaxial's shapes; lengths in units of the drawn
+/// radius, BedSpec::clump_shape); none for spheres.
+std::optional<ClumpTemplate> grain_shape(const Options& o) {
+  if (o.grain == "sphere") return std::nullopt;
+  ClumpTemplate shape;
+  shape.name = o.grain;
+  const double spacing = o.member_spacing;
+  if (o.grain == "dimer") {
+    // Length spacing + 2, width 2: aspect 1.5 at the default spacing 1.
+    shape.member_offsets = {{-0.5 * spacing, 0.0, 0.0}, {0.5 * spacing, 0.0, 0.0}};
+  } else if (o.grain == "tetra") {
+    // Vertices (+-a, +-a, +-a) with an even count of minus signs: edge sqrt(8) a = spacing.
+    const double a = spacing / std::sqrt(8.0);
+    shape.member_offsets = {{a, a, a}, {a, -a, -a}, {-a, a, -a}, {-a, -a, a}};
+  } else {
+    throw InvalidSceneError("--grain " + o.grain + ": sphere, dimer or tetra");
+  }
+  shape.member_radii.assign(shape.member_offsets.size(), 1.0);
+  return shape;
+}
+
+/// The scene's particles rebuilt from its clumps' poses (append_clump), at rest: the landing
+/// starts from the same members whether the bed came from the deposition or the cache.
+void rebuild_members(Scene& scene, const std::vector<Clump>& bodies) {
+  scene.particles = ParticleArrays{};
+  scene.clumps.bodies.clear();
+  for (const Clump& in : bodies) {
+    Clump c;
+    c.template_index = in.template_index;
+    c.scale = in.scale;
+    c.position = in.position;
+    c.orientation = normalised(in.orientation);
+    append_clump(scene, c, 0);
+  }
+}
+
 /// The settled bed (particles, box planes, materials soil and wall) and where it came from.
 struct Bed {
   Scene scene;
@@ -181,18 +232,88 @@ struct Bed {
 // A bed cache is a small binary file: the spec it was made with (checked on reading) and the
 // settled positions and radii. It lets the time-step and model variants reuse one deposition.
 constexpr std::uint64_t cache_magic = 0x314445424e574454ULL;  // "TDWNBED1"
+// A clump bed's cache: its own tag, so that neither is read as the other; the key adds the grain
+// and the member spacing, and each record is one clump's pose (position, orientation w x y z,
+// scale), the members rebuilt from it (rebuild_members).
+constexpr std::uint64_t clump_cache_magic = 0x314c43424e574454ULL;  // "TDWNBCL1"
 
 std::array<double, 9> cache_key(const Options& o, double side) {
   return {o.radius, o.radius_spread, side, o.depth, o.sphere_density, o.gravity,
           static_cast<double>(o.seed), o.youngs_modulus, o.settle_fraction};
 }
 
-bool read_cache(const Options& o, double side, ParticleArrays& particles) {
+std::array<double, 11> clump_cache_key(const Options& o, double side) {
+  const std::array<double, 9> base = cache_key(o, side);
+  std::array<double, 11> key{};
+  std::copy(base.begin(), base.end(), key.begin());
+  key[9] = o.grain == "dimer" ? 2.0 : 4.0;  // members per clump
+  key[10] = o.member_spacing;
+  return key;
+}
+
+/// Reads a clump bed's cache after its tag; a key of another bed is an error naming it.
+void read_clump_cache(std::ifstream& in, const Options& o, double side, std::vector<Clump>& bodies) {
+  std::array<double, 11> key{};
+  std::uint64_t count = 0;
+  in.read(reinterpret_cast<char*>(key.data()), sizeof key);
+  in.read(reinterpret_cast<char*>(&count), sizeof count);
+  if (!in) throw InvalidSceneError("--bed-cache " + o.bed_cache + ": truncated");
+  if (key != clump_cache_key(o, side)) {
+    throw InvalidSceneError(fmt::format(
+        "--bed-cache {}: a clump bed of {} members per clump at member spacing {} or made with "
+        "another radius, spread, size, density, gravity, seed, E or settling step; this run asks "
+        "for --grain {} --member-spacing {}",
+        o.bed_cache, key[9], key[10], o.grain, o.member_spacing));
+  }
+  std::vector<double> data(8 * count);
+  in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size() * sizeof(double)));
+  if (!in) throw InvalidSceneError("--bed-cache " + o.bed_cache + ": truncated");
+  for (std::uint64_t i = 0; i < count; ++i) {
+    const double* d = &data[8 * i];
+    Clump c;
+    c.position = {d[0], d[1], d[2]};
+    c.orientation = {d[3], d[4], d[5], d[6]};
+    c.scale = d[7];
+    bodies.push_back(c);
+  }
+}
+
+void write_clump_cache(const Options& o, double side, const std::vector<Clump>& bodies) {
+  std::ofstream out(o.bed_cache, std::ios::binary);
+  const std::uint64_t count = bodies.size();
+  const std::array<double, 11> key = clump_cache_key(o, side);
+  out.write(reinterpret_cast<const char*>(&clump_cache_magic), sizeof clump_cache_magic);
+  out.write(reinterpret_cast<const char*>(key.data()), sizeof key);
+  out.write(reinterpret_cast<const char*>(&count), sizeof count);
+  for (const Clump& c : bodies) {
+    const std::array<double, 8> row{c.position.x,    c.position.y,    c.position.z,
+                                    c.orientation.w, c.orientation.x, c.orientation.y,
+                                    c.orientation.z, c.scale};
+    out.write(reinterpret_cast<const char*>(row.data()), sizeof row);
+  }
+}
+
+/// Reads the cache (false: no file). A sphere run reads only a sphere bed's cache, a clump run
+/// only a clump bed's of its grain and spacing; anything else is an error naming the difference.
+bool read_cache(const Options& o, double side, ParticleArrays& particles, std::vector<Clump>& bodies) {
   std::ifstream in(o.bed_cache, std::ios::binary);
   if (!in) return false;
   std::uint64_t magic = 0, count = 0;
-  std::array<double, 9> key{};
   in.read(reinterpret_cast<char*>(&magic), sizeof magic);
+  const bool clumps = o.grain != "sphere";
+  if (in && magic == clump_cache_magic && !clumps) {
+    throw InvalidSceneError("--bed-cache " + o.bed_cache + ": a clump bed's cache; this run asks for "
+                            "--grain sphere (give another --bed-cache)");
+  }
+  if (in && magic == cache_magic && clumps) {
+    throw InvalidSceneError("--bed-cache " + o.bed_cache + ": a sphere bed's cache; this run asks for "
+                            "--grain " + o.grain + " (give another --bed-cache)");
+  }
+  if (in && magic == clump_cache_magic) {
+    read_clump_cache(in, o, side, bodies);
+    return true;
+  }
+  std::array<double, 9> key{};
   in.read(reinterpret_cast<char*>(key.data()), sizeof key);
   in.read(reinterpret_cast<char*>(&count), sizeof count);
   if (!in || magic != cache_magic) throw InvalidSceneError("--bed-cache " + o.bed_cache + ": not a bed cache");
@@ -238,13 +359,19 @@ Bed make_bed(const Options& o, double side) {
   spec.options.threads = o.threads;
   spec.backend = o.backend == "cuda" ? BackendKind::cuda : BackendKind::cpu;
   spec.options.precision = o.precision == "mixed" ? Precision::mixed : Precision::double_precision;
+  spec.clump_shape = grain_shape(o);
   Bed bed;
   bed.side = side;
   if (!o.bed_cache.empty()) {
-    Scene scene = regolith::deposition_scene(spec);  // materials and planes
+    Scene scene = regolith::deposition_scene(spec);  // materials, planes (and the clump template)
     ParticleArrays cached;
-    if (read_cache(o, side, cached)) {
-      scene.particles = cached;
+    std::vector<Clump> cached_clumps;
+    if (read_cache(o, side, cached, cached_clumps)) {
+      if (spec.clump_shape) {
+        rebuild_members(scene, cached_clumps);
+      } else {
+        scene.particles = cached;
+      }
       bed.scene = scene;
       bed.statistics = regolith::measure_bed(scene.particles, scene.materials,
                                              regolith::BedFrame{-o.depth, side * side});
@@ -257,6 +384,14 @@ Bed make_bed(const Options& o, double side) {
   bed.statistics = generated.statistics;
   bed.wall_seconds = generated.wall_seconds;
   bed.settling_time = generated.settling_time;
+  if (spec.clump_shape) {
+    const std::vector<Clump> settled = bed.scene.clumps.bodies;
+    rebuild_members(bed.scene, settled);
+    bed.statistics = regolith::measure_bed(bed.scene.particles, bed.scene.materials,
+                                           regolith::BedFrame{-o.depth, side * side});
+    if (!o.bed_cache.empty()) write_clump_cache(o, side, settled);
+    return bed;
+  }
   if (!o.bed_cache.empty()) write_cache(o, side, bed.scene.particles);
   return bed;
 }
@@ -271,11 +406,27 @@ double local_top(const ParticleArrays& p, double x, double y, double radius) {
   return top;
 }
 
-/// Largest particle-particle overlap over the smaller radius (touching pairs from the cell grid).
-double largest_overlap_ratio(const ParticleArrays& p) {
+/// Each particle's clump (-1: a free sphere).
+std::vector<std::int64_t> clump_owners(const Scene& scene) {
+  std::vector<std::int64_t> owner(scene.particles.size(), -1);
+  for (std::size_t c = 0; c < scene.clumps.bodies.size(); ++c) {
+    const Clump& body = scene.clumps.bodies[c];
+    const std::size_t members =
+        scene.clumps.templates[static_cast<std::size_t>(body.template_index)].member_radii.size();
+    for (std::size_t k = 0; k < members; ++k) {
+      owner[static_cast<std::size_t>(body.first_particle) + k] = static_cast<std::int64_t>(c);
+    }
+  }
+  return owner;
+}
+
+/// Largest particle-particle overlap over the smaller radius (touching pairs from the cell grid;
+/// the members of one clump, which overlap by design and never touch, left out).
+double largest_overlap_ratio(const ParticleArrays& p, const std::vector<std::int64_t>& owner) {
   double worst = 0.0;
   for (const Bond& pair : regolith::find_bondable_pairs(p, 0.0)) {
     const auto i = static_cast<std::size_t>(pair.particle_i), j = static_cast<std::size_t>(pair.particle_j);
+    if (owner[i] >= 0 && owner[i] == owner[j]) continue;
     const double overlap = p.radius[i] + p.radius[j] - norm(p.position[j] - p.position[i]);
     worst = std::max(worst, overlap / std::min(p.radius[i], p.radius[j]));
   }
@@ -335,6 +486,15 @@ int run(const Options& o) {
   if (o.bond_poisson_ratio >= -1.0 && !(o.bond_poisson_ratio > -1.0 && o.bond_poisson_ratio < 0.5)) {
     throw InvalidSceneError(fmt::format("--bond-poisson-ratio {} must be in (-1, 0.5)", o.bond_poisson_ratio));
   }
+  (void)grain_shape(o);  // an unknown --grain is refused before the deposition
+  if (o.grain != "sphere" && o.bonds) {
+    throw InvalidSceneError("--grain " + o.grain + ": clumps run without parallel bonds; add --no-bonds "
+                            "(and --rigid-walls, as for any unbonded bed)");
+  }
+  if (o.grain != "sphere" && !(o.member_spacing >= 0.05 && o.member_spacing <= 2.0)) {
+    throw InvalidSceneError(fmt::format("--member-spacing {} must be in [0.05, 2] radii (as touchdown_triaxial)",
+                                        o.member_spacing));
+  }
   lander::LanderDescription d;
   d.total_mass = o.mass;
   d.fidelity = parse_fidelity(o.fidelity);
@@ -372,6 +532,12 @@ int run(const Options& o) {
               st.coordination_number, st.core_coordination_number, 100.0 * st.rattler_fraction,
               bed.from_cache ? "from the cache" : "deposited", bed_seconds,
               bed.from_cache ? "" : fmt::format(", {:.2f} s simulated", bed.settling_time).c_str());
+  if (!bed.scene.clumps.empty()) {
+    std::printf("grains: %zu %s clumps of %zu member spheres (member spacing %g radii); the sphere count, "
+                "porosity and Z above count members (a clump's own overlaps as solid twice and as contacts)\n",
+                bed.scene.clumps.bodies.size(), o.grain.c_str(),
+                bed.scene.clumps.templates[0].member_radii.size(), o.member_spacing);
+  }
 
   const auto pad_xy = [&d](int k) {  // pad centres: legs at azimuths k x 90 degrees
     const double angle = 0.5 * M_PI * k;
@@ -385,13 +551,32 @@ int run(const Options& o) {
       cut = std::min(cut, local_top(bed.scene.particles, pad_xy(k).x, pad_xy(k).y, 0.5 * d.footpad_diameter));
     }
     ParticleArrays kept;
-    for (std::size_t i = 0; i < bed.scene.particles.size(); ++i) {
-      if (bed.scene.particles.position[i].z + bed.scene.particles.radius[i] <= cut) {
-        kept.add(bed.scene.particles.position[i], bed.scene.particles.radius[i], 0);
+    if (!bed.scene.clumps.empty()) {
+      // Whole clumps: one with any member's top above the cut goes.
+      const std::vector<std::int64_t> owner = clump_owners(bed.scene);
+      std::vector<bool> goes(bed.scene.clumps.bodies.size(), false);
+      for (std::size_t i = 0; i < bed.scene.particles.size(); ++i) {
+        if (bed.scene.particles.position[i].z + bed.scene.particles.radius[i] > cut) {
+          goes[static_cast<std::size_t>(owner[i])] = true;
+        }
       }
+      std::vector<Clump> staying;
+      for (std::size_t c = 0; c < goes.size(); ++c) {
+        if (!goes[c]) staying.push_back(bed.scene.clumps.bodies[c]);
+      }
+      rebuild_members(levelled, staying);
+      kept = levelled.particles;
+      std::printf("levelled: %zu clumps (%zu member spheres) with a member above z = %.4f m removed\n",
+                  goes.size() - staying.size(), bed.scene.particles.size() - kept.size(), cut);
+    } else {
+      for (std::size_t i = 0; i < bed.scene.particles.size(); ++i) {
+        if (bed.scene.particles.position[i].z + bed.scene.particles.radius[i] <= cut) {
+          kept.add(bed.scene.particles.position[i], bed.scene.particles.radius[i], 0);
+        }
+      }
+      std::printf("levelled: %zu spheres above z = %.4f m removed\n", bed.scene.particles.size() - kept.size(), cut);
+      levelled.particles = kept;
     }
-    std::printf("levelled: %zu spheres above z = %.4f m removed\n", bed.scene.particles.size() - kept.size(), cut);
-    levelled.particles = kept;
     levelled_stats = regolith::measure_bed(kept, levelled.materials, regolith::BedFrame{-o.depth, side * side});
   }
 
@@ -496,6 +681,7 @@ int run(const Options& o) {
   // has not carried the lander on this bed (the old unbonded runs punched through small patches).
   // The run stops there with a diagnosis (exit code 4) instead of landing on the box floor.
   const double floor_guard = -o.depth + 2.0 * (1.0 + o.radius_spread) * o.radius;
+  const std::vector<std::int64_t> owner = clump_owners(soil);  // for the sampled overlap
   std::string stop_reason;
   int stop_code = 0;
   std::int64_t steps_done = 0;
@@ -563,7 +749,8 @@ int run(const Options& o) {
     if (stop_code != 0) break;
     if (n % report == 0) {
       max_overlap_seen = std::max(max_overlap_seen,
-                                  largest_overlap_ratio(landing.simulation().soil().read_particles().particles));
+                                  largest_overlap_ratio(landing.simulation().soil().read_particles().particles,
+                                                        owner));
       std::printf("t = %.4f s: leg F_z %6.1f %6.1f %6.1f %6.1f kN, cabin v_z %+.3f m/s, COM descent "
                   "%.4f m, pad penetration %.4f %.4f %.4f %.4f m, strokes %.4f %.4f %.4f %.4f m, "
                   "closure %.2e\n",
@@ -601,6 +788,21 @@ int run(const Options& o) {
                       "pad_rolling_friction: {:g}\n",
                       o.bonds ? "bonded" : "unbonded", o.rolling_friction, o.rolling_model, o.pad_rolling_friction);
   text += fmt::format("levelled: {}\n", o.level);
+  // The grain; for clumps the count of clumps and the solid fraction of their unions (the
+  // members' porosity below counts a clump's overlaps twice).
+  text += fmt::format("grain: {}\n", o.grain);
+  if (!soil.clumps.empty()) {
+    const ClumpMassProperties unit = clump_mass_properties(soil.clumps.templates[0], soil.clumps.integration_columns);
+    double union_volume = 0.0, member_volume = 0.0;
+    for (const Clump& c : soil.clumps.bodies) union_volume += unit.volume * c.scale * c.scale * c.scale;
+    for (double r : soil.particles.radius) member_volume += (4.0 / 3.0) * M_PI * r * r * r;
+    const double union_share = union_volume / member_volume;
+    text += fmt::format("member_spacing: {:g}\nclumps: {}\nclump_union_porosity: {:.4f}\n"
+                        "clump_union_bulk_density: {:.1f}\n",
+                        o.member_spacing, soil.clumps.bodies.size(),
+                        1.0 - (1.0 - levelled_stats.porosity) * union_share,
+                        levelled_stats.bulk_density * union_share);
+  }
   text += fmt::format("particles: {}\nradius_mm: {:.1f}\nradius_spread: {:.2f}\nsphere_density: {:.0f}\n",
                       levelled_stats.particle_count, 1e3 * o.radius, o.radius_spread, o.sphere_density);
   text += fmt::format("bed_side_m: {:.3f}\nbed_depth_m: {:.3f}\nmargin_m: {:.3f}\nporosity: {:.4f}\n"
@@ -707,6 +909,13 @@ int main(int argc, char** argv) {
   app.add_option("--pad-rolling-friction", o.pad_rolling_friction,
                  "rolling friction of the lander-soil pair (default 0: the paper's Table 3 pair has none)");
   app.add_flag("!--rigid-walls", o.absorbing, "rigid box instead of absorbing floor and sides");
+  app.add_option("--grain", o.grain,
+                 "grain shape: sphere (default), dimer (2 spheres, aspect 1.5) or tetra (4 spheres on a regular "
+                 "tetrahedron of edge r): rigid clumps of the drawn radius r (needs --no-bonds), as touchdown_triaxial")
+      ->check(CLI::IsMember({"sphere", "dimer", "tetra"}));
+  app.add_option("--member-spacing", o.member_spacing,
+                 "clump grains: distance between member centres in radii (dimer: aspect (spacing + 2) / 2; "
+                 "tetra: the edge)");
   app.add_option("--margin", o.margin, "bed beyond the footpad rims on each side, m");
   app.add_option("--depth", o.depth, "bed depth, m");
   app.add_option("--seed", o.seed, "deposition seed");
