@@ -7,6 +7,96 @@
 
 namespace touchdown::io::detail {
 
+namespace {
+
+/// Whether two templates have the same members, bitwise (a template read back from a file and
+/// one parsed from the same text are the same doubles); else the first field that differs.
+std::string template_difference(const ClumpTemplate& a, const ClumpTemplate& b) {
+  if (a.member_radii.size() != b.member_radii.size()) {
+    return fmt::format("template_member_count ({} in the file, {} in the scene)", a.member_radii.size(),
+                       b.member_radii.size());
+  }
+  for (std::size_t k = 0; k < a.member_radii.size(); ++k) {
+    const Vec3 x = a.member_offsets[k], y = b.member_offsets[k];
+    if (!(x.x == y.x && x.y == y.y && x.z == y.z)) {
+      return fmt::format("template_member_offset of member {} (({}, {}, {}) in the file, ({}, {}, "
+                         "{}) in the scene)",
+                         k, x.x, x.y, x.z, y.x, y.y, y.z);
+    }
+    if (!(a.member_radii[k] == b.member_radii[k])) {
+      return fmt::format("template_member_radius of member {} ({} in the file, {} in the scene)", k,
+                         a.member_radii[k], b.member_radii[k]);
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+int restore_clump_template(const ClumpTemplate& shape, const std::string& file, const Value& where,
+                           SceneBuilder& builder, bool shape_from_file) {
+  std::vector<ClumpTemplate>& templates = builder.out.scene.clumps.templates;
+  for (std::size_t t = 0; t < templates.size(); ++t) {
+    if (templates[t].name != shape.name) continue;
+    const std::string difference = shape_from_file ? template_difference(shape, templates[t])
+                                                   : template_difference(templates[t], shape);
+    if (!difference.empty()) {
+      where.fail(fmt::format("{}: clump template '{}' disagrees with this scene's: {}", file,
+                             shape.name, difference));
+    }
+    return static_cast<int>(t);
+  }
+  templates.push_back(shape);
+  builder.clump_template_file[shape.name] = file;
+  return static_cast<int>(templates.size() - 1);
+}
+
+namespace {
+
+/// The frame's clumps into the scene: templates matched by name (a same-named template must have
+/// the same members), bodies with indices shifted by the particles made before the entry.
+void restore_clumps(const RunFrame& loaded, const std::filesystem::path& file, std::int32_t first,
+                    Vec3 shift, bool keep_velocities, const Value& where, SceneBuilder& builder) {
+  ClumpSet& set = builder.out.scene.clumps;
+  // The union's mass properties depend on the integration grid: a restart that must continue as
+  // the run did needs the run's grid.
+  if (!set.templates.empty() && set.integration_columns != loaded.clumps.integration_columns) {
+    where.fail(fmt::format("{}: clumps/integration_columns = {} disagrees with this scene's {} "
+                           "(clumps.integration_columns)",
+                           file.string(), loaded.clumps.integration_columns, set.integration_columns));
+  }
+  set.integration_columns = loaded.clumps.integration_columns;
+  if (builder.clumps_from_file.empty()) builder.clumps_from_file = file.string();
+  std::vector<int> template_map;
+  for (const ClumpTemplate& shape : loaded.clumps.templates) {
+    template_map.push_back(restore_clump_template(shape, file.string(), where, builder, true));
+  }
+  for (const Clump& in : loaded.clumps.bodies) {
+    Clump c = in;
+    c.template_index = template_map[static_cast<std::size_t>(in.template_index)];
+    c.first_particle = in.first_particle + first;
+    c.position = in.position + shift;
+    if (c.body_state) c.body_state->centre_of_mass = in.body_state->centre_of_mass + shift;
+    if (!keep_velocities) {
+      // At rest, as the loader puts the members (their velocities are zero too).
+      c.velocity = Vec3{};
+      c.angular_velocity = Vec3{};
+      if (c.body_state) {
+        c.body_state->centre_velocity = Vec3{};
+        c.body_state->angular_momentum = Vec3{};
+      }
+    }
+    set.bodies.push_back(c);
+  }
+  const bool exact = !loaded.clumps.bodies.empty() && loaded.clumps.bodies[0].body_state.has_value();
+  builder.out.notes.push_back(fmt::format(
+      "{}: {} clumps of {} templates from {} ({})", where.path(), loaded.clumps.bodies.size(),
+      loaded.clumps.templates.size(), file.string(),
+      exact ? "with their exact body state" : "pose and motion only: the file has no body states"));
+}
+
+}  // namespace
+
 void load_particles_from_run(const Value& entry, SceneBuilder& builder) {
   MapReader m(entry);
   const Value file_value = m.required("file");
@@ -18,6 +108,7 @@ void load_particles_from_run(const Value& entry, SceneBuilder& builder) {
   const Vec3 shift = m.optional("translate") ? m.required("translate").as_vec3() : Vec3{};
   const std::optional<Value> bonds_value = m.optional("bonds");
   const bool with_bonds = bonds_value ? bonds_value->as_bool() : false;
+  const std::optional<Value> clumps_value = m.optional("clumps");
   m.finish();
 
   RunFrame loaded;
@@ -48,6 +139,21 @@ void load_particles_from_run(const Value& entry, SceneBuilder& builder) {
   builder.out.notes.push_back(fmt::format("{}: {} particles from frame {} of {} (t = {:g} s)",
                                           entry.path(), p.size(), loaded.index, file.string(),
                                           loaded.time));
+  // A frame with clumps gives them back as clumps unless `clumps: false` asks for the members as
+  // loose spheres; `clumps: true` on a frame without them is an error.
+  const bool with_clumps = clumps_value ? clumps_value->as_bool() : loaded.has_clumps;
+  if (with_clumps && !loaded.has_clumps) {
+    clumps_value->fail(fmt::format("frame {} of {} has no clumps (the run had none, or it was "
+                                   "written before run files kept them)",
+                                   loaded.index, file.string()));
+  }
+  if (with_clumps) {
+    restore_clumps(loaded, file, first, shift, keep_velocities, file_value, builder);
+  } else if (loaded.has_clumps) {
+    builder.out.notes.push_back(fmt::format(
+        "{}: clumps: false: the {} clumps' members are loose spheres", entry.path(),
+        loaded.clumps.bodies.size()));
+  }
   if (!with_bonds) return;
   if (!loaded.has_bonds) {
     bonds_value->fail(fmt::format("frame {} of {} has no bonds (the run had none)", loaded.index,

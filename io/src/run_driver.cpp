@@ -173,7 +173,7 @@ RunResult run_scene(Backend& backend, const SceneFile& scene, RunWriter& writer,
   const auto write_frame = [&] {
     if (last_frame == step) return;
     writer.write_frame(backend.time(), backend.step_count(), backend.read_particles(),
-                       backend.read_bonds());
+                       backend.read_bonds(), {}, clumps_now(backend, scene.scene.clumps));
     last_frame = step;
   };
   const auto write_row = [&] {

@@ -1,6 +1,8 @@
 // Reads run files back: one frame (for `particles: from_run` and tests) or the time history.
 #include <fmt/format.h>
 
+#include <cmath>
+
 #include "hdf5_helpers.hpp"
 #include "touchdown/io/run_file.hpp"
 
@@ -66,14 +68,16 @@ std::vector<Vec3> read_vec3(const H5::Group& g, const std::string& name, std::si
 /// An (M x width) dataset of `type` with the expected M.
 template <class T>
 std::vector<T> read_rows(const H5::Group& g, const std::string& name, std::size_t count,
-                         hsize_t width, const H5::PredType& type) {
+                         hsize_t width, const H5::PredType& type, const std::string& group = "bonds") {
+  if (!g.nameExists(name)) throw OutputError(fmt::format("dataset {}/{} is missing", group, name));
   H5::DataSet d = g.openDataSet(name);
   const int rank = d.getSpace().getSimpleExtentNdims();
   hsize_t dims[2] = {0, 1};
-  if (rank != (width == 1 ? 1 : 2)) throw OutputError(fmt::format("dataset bonds/{} has rank {}", name, rank));
+  if (rank != (width == 1 ? 1 : 2)) throw OutputError(fmt::format("dataset {}/{} has rank {}", group, name, rank));
   d.getSpace().getSimpleExtentDims(dims);
   if (dims[0] != count || (width > 1 && dims[1] != width)) {
-    throw OutputError(fmt::format("dataset bonds/{} has {} rows, expected {}", name, dims[0], count));
+    throw OutputError(fmt::format("dataset {}/{} has {} x {} values, expected {} x {}", group, name,
+                                  dims[0], width > 1 ? dims[1] : 1, count, width));
   }
   std::vector<T> values(count * width);
   if (count > 0) d.read(values.data(), type);
@@ -173,6 +177,141 @@ void read_meshes(const H5::Group& frame, RunFrame& out) {
   }
 }
 
+/// The quaternions of a clumps dataset (C x 4, w x y z).
+/// A required (C x 3) dataset of the clumps group.
+std::vector<Vec3> read_clump_vec3(const H5::Group& g, const std::string& name, std::size_t count) {
+  if (!g.nameExists(name)) throw OutputError(fmt::format("dataset clumps/{} is missing", name));
+  try {
+    return read_vec3(g, name, count);
+  } catch (const OutputError& e) {
+    throw OutputError(fmt::format("clumps/{}", e.what()));
+  }
+}
+
+std::vector<mbd::Quaternion> read_quaternions(const H5::Group& g, const std::string& name,
+                                              std::size_t count) {
+  const std::vector<double> v = read_rows<double>(g, name, count, 4, H5::PredType::NATIVE_DOUBLE, "clumps");
+  std::vector<mbd::Quaternion> out(count);
+  for (std::size_t c = 0; c < count; ++c) out[c] = {v[4 * c], v[4 * c + 1], v[4 * c + 2], v[4 * c + 3]};
+  return out;
+}
+
+/// The clumps group of a frame (docs/scene-format.md#clumps-in-frames), checked against the
+/// frame's own particles: every field that disagrees is named (clumps/FIELD[k]).
+void read_clumps(const H5::Group& frame, RunFrame& out) {
+  if (!frame.nameExists("clumps")) return;
+  H5::Group g = frame.openGroup("clumps");
+  const std::int64_t layout = detail::get_int_attribute(g, "layout_version");
+  if (layout != clumps_layout_version) {
+    throw OutputError(fmt::format("clumps layout version {}; this touchdown reads {}", layout,
+                                  clumps_layout_version));
+  }
+  out.has_clumps = true;
+  ClumpSet& set = out.clumps;
+  const auto count = static_cast<std::size_t>(detail::get_int_attribute(g, "count"));
+  const auto templates = static_cast<std::size_t>(detail::get_int_attribute(g, "template_count"));
+  set.integration_columns = static_cast<int>(detail::get_int_attribute(g, "integration_columns"));
+  const bool states = detail::get_int_attribute(g, "has_body_states") != 0;
+  const auto i64 = H5::PredType::NATIVE_INT64;
+  const auto d = H5::PredType::NATIVE_DOUBLE;
+  const std::vector<std::string> names = detail::read_string_list(g, "template_names");
+  const std::vector<std::int64_t> member_counts =
+      read_rows<std::int64_t>(g, "template_member_count", templates, 1, i64, "clumps");
+  if (names.size() != templates) {
+    throw OutputError(fmt::format("clumps/template_names has {} names for {} templates", names.size(), templates));
+  }
+  std::size_t members_total = 0;
+  for (std::size_t t = 0; t < templates; ++t) {
+    if (member_counts[t] < 1) {
+      throw OutputError(fmt::format("clumps/template_member_count[{}] = {} (template '{}')", t,
+                                    member_counts[t], names[t]));
+    }
+    members_total += static_cast<std::size_t>(member_counts[t]);
+  }
+  const std::vector<double> offsets = read_rows<double>(g, "template_member_offset", members_total, 3, d, "clumps");
+  const std::vector<double> radii = read_rows<double>(g, "template_member_radius", members_total, 1, d, "clumps");
+  std::size_t at = 0;
+  for (std::size_t t = 0; t < templates; ++t) {
+    ClumpTemplate shape;
+    shape.name = names[t];
+    for (std::int64_t k = 0; k < member_counts[t]; ++k, ++at) {
+      shape.member_offsets.push_back({offsets[3 * at], offsets[3 * at + 1], offsets[3 * at + 2]});
+      shape.member_radii.push_back(radii[at]);
+    }
+    set.templates.push_back(std::move(shape));
+  }
+  const std::vector<std::int32_t> template_index =
+      read_rows<std::int32_t>(g, "template", count, 1, H5::PredType::NATIVE_INT32, "clumps");
+  const std::vector<std::int64_t> first = read_rows<std::int64_t>(g, "first_particle", count, 1, i64, "clumps");
+  const std::vector<double> scale = read_rows<double>(g, "scale", count, 1, d, "clumps");
+  const std::vector<Vec3> position = read_clump_vec3(g, "position", count);
+  const std::vector<mbd::Quaternion> orientation = read_quaternions(g, "orientation", count);
+  const std::vector<Vec3> velocity = read_clump_vec3(g, "velocity", count);
+  const std::vector<Vec3> angular_velocity = read_clump_vec3(g, "angular_velocity", count);
+  const std::size_t n = out.particles.size();
+  out.member_clump = read_rows<std::int32_t>(g, "member_clump", n, 1, H5::PredType::NATIVE_INT32, "clumps");
+  std::vector<std::int32_t> expected(n, -1);
+  const ParticleArrays& p = out.particles;
+  for (std::size_t c = 0; c < count; ++c) {
+    if (template_index[c] < 0 || static_cast<std::size_t>(template_index[c]) >= templates) {
+      throw OutputError(fmt::format("clumps/template[{}] = {} names no template (there are {})", c,
+                                    template_index[c], templates));
+    }
+    const ClumpTemplate& shape = set.templates[static_cast<std::size_t>(template_index[c])];
+    const std::size_t members = shape.member_radii.size();
+    if (first[c] < 0 || static_cast<std::size_t>(first[c]) + members > n) {
+      throw OutputError(fmt::format("clumps/first_particle[{}] = {}: its {} members are not in the "
+                                    "frame's {} particles",
+                                    c, first[c], members, n));
+    }
+    for (std::size_t k = 0; k < members; ++k) {
+      const std::size_t i = static_cast<std::size_t>(first[c]) + k;
+      if (expected[i] >= 0) {
+        throw OutputError(fmt::format("clumps/first_particle[{}]: particle {} is already a member "
+                                      "of clump {}",
+                                      c, i, expected[i]));
+      }
+      expected[i] = static_cast<std::int32_t>(c);
+      const double r = scale[c] * shape.member_radii[k];
+      if (!(std::fabs(p.radius[i] - r) <= 1e-12 * r)) {
+        throw OutputError(fmt::format("radius[{}] = {} is not clump {}'s scale * "
+                                      "template_member_radius ({} * {} = {}; template '{}')",
+                                      i, p.radius[i], c, scale[c], shape.member_radii[k], r, shape.name));
+      }
+      if (p.material[i] != p.material[static_cast<std::size_t>(first[c])]) {
+        throw OutputError(fmt::format("material[{}] = {} differs from clump {}'s first member's {}",
+                                      i, p.material[i], c, p.material[static_cast<std::size_t>(first[c])]));
+      }
+    }
+    Clump b;
+    b.template_index = template_index[c];
+    b.first_particle = first[c];
+    b.scale = scale[c];
+    b.position = position[c];
+    b.orientation = orientation[c];
+    b.velocity = velocity[c];
+    b.angular_velocity = angular_velocity[c];
+    set.bodies.push_back(b);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (out.member_clump[i] != expected[i]) {
+      throw OutputError(fmt::format("clumps/member_clump[{}] = {} but the clumps' first_particle "
+                                    "and templates make particle {} {}",
+                                    i, out.member_clump[i], i,
+                                    expected[i] < 0 ? std::string("a free sphere")
+                                                    : fmt::format("a member of clump {}", expected[i])));
+    }
+  }
+  if (!states) return;
+  const std::vector<Vec3> centre = read_clump_vec3(g, "centre_of_mass", count);
+  const std::vector<mbd::Quaternion> body_orientation = read_quaternions(g, "body_orientation", count);
+  const std::vector<Vec3> centre_velocity = read_clump_vec3(g, "centre_velocity", count);
+  const std::vector<Vec3> momentum = read_clump_vec3(g, "angular_momentum", count);
+  for (std::size_t c = 0; c < count; ++c) {
+    set.bodies[c].body_state = ClumpBodyState{centre[c], body_orientation[c], centre_velocity[c], momentum[c]};
+  }
+}
+
 }  // namespace
 
 RunFrame read_run_frame(const std::filesystem::path& path, std::int64_t index) {
@@ -205,6 +344,7 @@ RunFrame read_run_frame(const std::filesystem::path& path, std::int64_t index) {
     try {
       read_bonds(g, frame);
       read_meshes(g, frame);
+      read_clumps(g, frame);
     } catch (const OutputError& e) {
       throw OutputError(fmt::format("{}: frame {}: {}", path.string(), frame.index, e.what()));
     }

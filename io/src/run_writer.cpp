@@ -20,6 +20,19 @@ RunPaths run_paths(const std::filesystem::path& directory, const std::string& st
           directory / (stem + "_history.csv")};
 }
 
+ClumpSet clumps_now(const Backend& backend, const ClumpSet& scene_clumps) {
+  ClumpSet out;
+  if (scene_clumps.bodies.empty()) return out;
+  out.templates = scene_clumps.templates;
+  out.integration_columns = scene_clumps.integration_columns;
+  out.bodies = backend.read_clumps();
+  const std::vector<ClumpBodyState> states = backend.read_clump_body_states();
+  if (states.size() == out.bodies.size()) {
+    for (std::size_t c = 0; c < states.size(); ++c) out.bodies[c].body_state = states[c];
+  }
+  return out;
+}
+
 namespace {
 
 std::string utc_now() {
@@ -79,6 +92,105 @@ std::size_t write_bonds(H5::Group& frame, const std::vector<BondSnapshot>& bonds
   detail::write_vector_dataset(g, "tensile_stress", tensile_stress, H5::PredType::NATIVE_DOUBLE);
   detail::write_vector_dataset(g, "shear_stress", shear_stress, H5::PredType::NATIVE_DOUBLE);
   return intact;
+}
+
+/// Checks a frame's clumps before anything is written (a caller's bug, reported as an output
+/// error): a template per body, members inside the frame, body states on all bodies or none.
+void check_clumps(const ClumpSet& clumps, std::size_t particles) {
+  std::size_t with_state = 0;
+  for (std::size_t c = 0; c < clumps.bodies.size(); ++c) {
+    const Clump& b = clumps.bodies[c];
+    if (b.template_index < 0 || static_cast<std::size_t>(b.template_index) >= clumps.templates.size()) {
+      throw OutputError(fmt::format("clump {} has template {} of {}", c, b.template_index,
+                                    clumps.templates.size()));
+    }
+    const std::size_t members =
+        clumps.templates[static_cast<std::size_t>(b.template_index)].member_radii.size();
+    if (b.first_particle < 0 || static_cast<std::size_t>(b.first_particle) + members > particles) {
+      throw OutputError(fmt::format("clump {}: members {} + {} outside a frame of {} particles", c,
+                                    b.first_particle, members, particles));
+    }
+    with_state += b.body_state ? 1 : 0;
+  }
+  if (with_state != 0 && with_state != clumps.bodies.size()) {
+    throw OutputError(fmt::format("{} of {} clumps carry a body state (all or none)", with_state,
+                                  clumps.bodies.size()));
+  }
+}
+
+/// The clumps group of a frame (docs/scene-format.md#clumps-in-frames): the templates, each
+/// clump's record and, where the backend gives it, its exact body state, and the member-to-clump
+/// map: what a restart needs to continue bitwise.
+void write_clumps(H5::Group& frame, const ClumpSet& clumps, std::size_t particles) {
+  H5::Group g = frame.createGroup("clumps");
+  const std::size_t count = clumps.bodies.size();
+  const bool states = count > 0 && clumps.bodies[0].body_state.has_value();
+  set_attribute(g, "layout_version", std::int64_t{clumps_layout_version});
+  set_attribute(g, "count", static_cast<std::int64_t>(count));
+  set_attribute(g, "template_count", static_cast<std::int64_t>(clumps.templates.size()));
+  set_attribute(g, "integration_columns", std::int64_t{clumps.integration_columns});
+  set_attribute(g, "has_body_states", std::int64_t{states ? 1 : 0});
+  std::vector<std::string> names;
+  std::vector<std::int64_t> member_counts;
+  std::vector<Vec3> offsets;
+  std::vector<double> radii;
+  for (const ClumpTemplate& t : clumps.templates) {
+    names.push_back(t.name);
+    member_counts.push_back(static_cast<std::int64_t>(t.member_radii.size()));
+    offsets.insert(offsets.end(), t.member_offsets.begin(), t.member_offsets.end());
+    radii.insert(radii.end(), t.member_radii.begin(), t.member_radii.end());
+  }
+  detail::write_string_list(g, "template_names", names);
+  detail::write_vector_dataset(g, "template_member_count", member_counts, H5::PredType::NATIVE_INT64);
+  detail::write_vec3_dataset(g, "template_member_offset", offsets);
+  detail::write_vector_dataset(g, "template_member_radius", radii, H5::PredType::NATIVE_DOUBLE);
+  std::vector<std::int32_t> template_index;
+  std::vector<std::int64_t> first;
+  std::vector<double> scale, orientation, body_orientation;
+  std::vector<Vec3> position, velocity, angular_velocity, centre, centre_velocity, momentum;
+  std::vector<std::int32_t> member_clump(particles, -1);
+  for (std::size_t c = 0; c < count; ++c) {
+    const Clump& b = clumps.bodies[c];
+    template_index.push_back(b.template_index);
+    first.push_back(b.first_particle);
+    scale.push_back(b.scale);
+    position.push_back(b.position);
+    orientation.insert(orientation.end(), {b.orientation.w, b.orientation.x, b.orientation.y, b.orientation.z});
+    velocity.push_back(b.velocity);
+    angular_velocity.push_back(b.angular_velocity);
+    if (states) {
+      const ClumpBodyState& s = *b.body_state;
+      centre.push_back(s.centre_of_mass);
+      const mbd::Quaternion& q = s.body_orientation;
+      body_orientation.insert(body_orientation.end(), {q.w, q.x, q.y, q.z});
+      centre_velocity.push_back(s.centre_velocity);
+      momentum.push_back(s.angular_momentum);
+    }
+    const std::size_t members =
+        clumps.templates[static_cast<std::size_t>(b.template_index)].member_radii.size();
+    for (std::size_t k = 0; k < members; ++k) {
+      member_clump[static_cast<std::size_t>(b.first_particle) + k] = static_cast<std::int32_t>(c);
+    }
+  }
+  const auto write_quaternions = [&](const std::string& name, const std::vector<double>& values) {
+    const hsize_t dims[2] = {values.size() / 4, 4};
+    H5::DataSet d = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace(2, dims));
+    if (!values.empty()) d.write(values.data(), H5::PredType::NATIVE_DOUBLE);
+  };
+  detail::write_vector_dataset(g, "template", template_index, H5::PredType::NATIVE_INT32);
+  detail::write_vector_dataset(g, "first_particle", first, H5::PredType::NATIVE_INT64);
+  detail::write_vector_dataset(g, "scale", scale, H5::PredType::NATIVE_DOUBLE);
+  detail::write_vec3_dataset(g, "position", position);
+  write_quaternions("orientation", orientation);
+  detail::write_vec3_dataset(g, "velocity", velocity);
+  detail::write_vec3_dataset(g, "angular_velocity", angular_velocity);
+  if (states) {
+    detail::write_vec3_dataset(g, "centre_of_mass", centre);
+    write_quaternions("body_orientation", body_orientation);
+    detail::write_vec3_dataset(g, "centre_velocity", centre_velocity);
+    detail::write_vec3_dataset(g, "angular_momentum", momentum);
+  }
+  detail::write_vector_dataset(g, "member_clump", member_clump, H5::PredType::NATIVE_INT32);
 }
 
 /// Checks one mesh before anything is written (a bad mesh is a bug of the caller, reported as an
@@ -284,7 +396,14 @@ void RunWriter::write_frame(double time, std::int64_t step, const ParticleSnapsh
 void RunWriter::write_frame(double time, std::int64_t step, const ParticleSnapshot& snapshot,
                             const std::vector<BondSnapshot>& bonds,
                             const std::vector<FrameMesh>& meshes) {
+  write_frame(time, step, snapshot, bonds, meshes, ClumpSet{});
+}
+
+void RunWriter::write_frame(double time, std::int64_t step, const ParticleSnapshot& snapshot,
+                            const std::vector<BondSnapshot>& bonds,
+                            const std::vector<FrameMesh>& meshes, const ClumpSet& clumps) {
   const ParticleArrays& p = snapshot.particles;
+  check_clumps(clumps, p.size());
   std::size_t intact_bonds = 0;
   std::vector<detail::XdmfMesh> xdmf_meshes;
   const std::vector<std::string> mesh_names = check_meshes(meshes);
@@ -307,6 +426,7 @@ void RunWriter::write_frame(double time, std::int64_t step, const ParticleSnapsh
     if (impl_->fields.torque) detail::write_vec3_dataset(g, "torque", snapshot.torque);
     if (!bonds.empty()) intact_bonds = write_bonds(g, bonds);
     if (!meshes.empty()) xdmf_meshes = write_meshes(g, meshes, mesh_names);
+    if (!clumps.bodies.empty()) write_clumps(g, clumps, p.size());
     // The count moves only once the frame is complete, so readers never see half a frame.
     ++impl_->frame_count;
     set_attribute(impl_->frames, "count", impl_->frame_count);

@@ -95,7 +95,7 @@ SceneFile parse(const std::string& text, const std::filesystem::path& path) {
   // A structural analysis alone (a `structure` section, no particles) needs neither particle
   // materials nor the DEM time settings (docs/scene-format.md#structure).
   const bool structure_only = reader.has("structure") && !reader.has("particles");
-  detail::SceneBuilder builder{out, source, {}, {}};
+  detail::SceneBuilder builder{out, source, {}, {}, {}, {}};
   for (const detail::SectionEntry& entry : detail::scene_sections()) {
     std::optional<Value> section = reader.optional(entry.key);
     const std::string key = entry.key;

@@ -20,6 +20,11 @@ struct SceneBuilder {
   const SourceFile& source;
   std::map<std::string, int> material_index;  ///< filled by `materials`
   std::map<std::string, int> plane_index;     ///< filled by `planes` and `boxes`
+  /// The run file whose clumps `particles: - from_run` restored (empty: none), and each restored
+  /// template's file: the `clumps` section must agree with them (same integration_columns, a
+  /// template of the same name the same members).
+  std::string clumps_from_file;
+  std::map<std::string, std::string> clump_template_file;
 
   /// The material named by `value` (a word); fails with the list of defined materials.
   int material(const Value& value) const;
@@ -28,6 +33,13 @@ struct SceneBuilder {
   /// Adds a plane, rejecting a duplicate name at `where`.
   void add_plane(Plane plane, const Value& where);
 };
+
+/// Adds clump template `shape` restored from run file `file` to the scene, or finds the scene's
+/// template of the same name, which must have bitwise the same members (else fails at `where`
+/// naming the file and the field). `shape_from_file`: `shape` is the file's (else the scene's,
+/// checked against the one restored before). Returns its index in Scene::clumps.templates.
+int restore_clump_template(const ClumpTemplate& shape, const std::string& file, const Value& where,
+                           SceneBuilder& builder, bool shape_from_file);
 
 /// Parses one section. `section` is empty when the file does not have the key (sections with
 /// defaults set them then; required sections are rejected before the call).

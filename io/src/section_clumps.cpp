@@ -28,9 +28,19 @@ void parse_clumps(const std::optional<Value>& section, SceneBuilder& builder) {
   if (!section) return;
   Scene& scene = builder.out.scene;
   MapReader m(*section);
-  scene.clumps.integration_columns = static_cast<int>(
+  const int columns = static_cast<int>(
       m.number("integration_columns", scene.clumps.integration_columns, Bounds::closed(8.0, 1e5)));
+  if (!builder.clumps_from_file.empty() && columns != scene.clumps.integration_columns) {
+    section->fail(fmt::format("integration_columns = {} disagrees with the clumps restored from {} "
+                              "(clumps/integration_columns = {}): the union's mass properties "
+                              "would differ from the run's",
+                              columns, builder.clumps_from_file, scene.clumps.integration_columns));
+  }
+  scene.clumps.integration_columns = columns;
   std::map<std::string, int> template_index;
+  for (std::size_t t = 0; t < scene.clumps.templates.size(); ++t) {
+    template_index[scene.clumps.templates[t].name] = static_cast<int>(t);  // restored (from_run)
+  }
   const Value templates = m.required("templates");
   MapReader names(templates);
   if (templates.is_null() || templates.node().size() == 0) templates.fail("define at least one template");
@@ -50,10 +60,24 @@ void parse_clumps(const std::optional<Value>& section, SceneBuilder& builder) {
     }
     if (shape.member_radii.empty()) members.fail("list at least one member");
     t.finish();
+    // A template restored from a run file (particles: - from_run) may be named again here; it
+    // must have the same members (restore_clump_template refuses it otherwise).
+    const auto restored = builder.clump_template_file.find(name);
+    if (restored != builder.clump_template_file.end()) {
+      template_index[name] = restore_clump_template(shape, restored->second, value, builder, false);
+      continue;
+    }
     template_index[name] = static_cast<int>(scene.clumps.templates.size());
     scene.clumps.templates.push_back(shape);
   }
   names.finish();
+  // Restored clumps (from_run) need no new bodies: the section may only name their templates
+  // (which are then checked) and set integration_columns.
+  const std::size_t restored_bodies = scene.clumps.bodies.size();
+  if (restored_bodies > 0 && !m.optional("bodies")) {
+    m.finish();
+    return;
+  }
   const Value bodies = m.required("bodies");
   for (const Value& item : bodies.elements()) {
     MapReader b(item);
@@ -75,7 +99,7 @@ void parse_clumps(const std::optional<Value>& section, SceneBuilder& builder) {
     b.finish();
     append_clump(scene, c, material);
   }
-  if (scene.clumps.bodies.empty()) bodies.fail("list at least one body");
+  if (scene.clumps.bodies.size() == restored_bodies) bodies.fail("list at least one body");
   m.finish();
 }
 

@@ -105,8 +105,19 @@ void check_particle_overlaps(const Scene& scene, const std::vector<MadeBy>& made
   SphereGrid grid(2.0 * largest);
   std::size_t contacts = 0;
   double worst = 0.0;
+  // Members of one clump (restored by from_run) overlap by design and never interact.
+  std::vector<std::int64_t> clump_of(p.size(), -1);
+  for (std::size_t c = 0; c < scene.clumps.bodies.size(); ++c) {
+    const Clump& body = scene.clumps.bodies[c];
+    const std::size_t members =
+        scene.clumps.templates[static_cast<std::size_t>(body.template_index)].member_radii.size();
+    for (std::size_t k = 0; k < members; ++k) {
+      clump_of[static_cast<std::size_t>(body.first_particle) + k] = static_cast<std::int64_t>(c);
+    }
+  }
   for (std::size_t i = 0; i < p.size(); ++i) {
     grid.for_each_near(p.position[i], [&](std::int64_t j, Vec3 x, double r) {
+      if (clump_of[i] >= 0 && clump_of[i] == clump_of[static_cast<std::size_t>(j)]) return;
       const double gap = norm(x - p.position[i]) - r - p.radius[i];
       if (gap >= 0.0) return;
       const double fraction = -gap / std::min(r, p.radius[i]);

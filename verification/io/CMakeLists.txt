@@ -42,3 +42,9 @@ if(TARGET touchdown_cpu_dem)
   touchdown_add_test(NAME io_clump_section_test SOURCES clump_section_test.cpp
                      LIBS touchdown_io touchdown_cpu_dem fmt::fmt)
 endif()
+
+# Clumps in run files: restart bitwise from a frame, clump beds back as clumps, refusals.
+if(TARGET touchdown_cpu_dem)
+  touchdown_add_test(NAME io_clump_restart_test SOURCES clump_restart_test.cpp
+                     LIBS touchdown_io touchdown_backends fmt::fmt)
+endif()

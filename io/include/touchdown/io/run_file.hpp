@@ -21,6 +21,15 @@
 ///           shear_force (M x 3, N)  twisting_moment (M, N m)  bending_moment (M x 3, N m)
 ///           force_magnitude (M, N)  moment_magnitude (M, N m)  tensile_stress (M, Pa)
 ///           shear_stress (M, Pa)   (the state a restart restores; the XDMF draws pairs as lines)
+///         clumps/               (scenes with clumps only) attrs layout_version, count,
+///                               template_count, integration_columns, has_body_states; the
+///                               templates (template_names, template_member_count,
+///                               template_member_offset, template_member_radius), per clump its
+///                               record (template, first_particle, scale, position, orientation
+///                               (C x 4, w x y z), velocity, angular_velocity) and exact state
+///                               (centre_of_mass, body_orientation, centre_velocity,
+///                               angular_momentum), and member_clump (N, int32, -1 free): what
+///                               a restart restores (docs/scene-format.md#clumps-in-frames)
 ///         meshes/               (landings only) surface meshes and beam lines at the frame's
 ///                               instant, with von Mises stress where a structure carries it
 ///                               (layout: touchdown/io/frame_meshes.hpp)
@@ -45,6 +54,9 @@
 namespace touchdown::io {
 
 inline constexpr int run_file_format_version = 1;
+/// The layout of a frame's clumps group (its own version, like the meshes group's: files without
+/// clumps are unchanged and the run file's format_version stays 1).
+inline constexpr int clumps_layout_version = 1;
 
 /// What the run file records about how it was made.
 struct RunMetadata {
@@ -98,6 +110,14 @@ class RunWriter {
   /// a mesh with a bad name, index or stress count.
   void write_frame(double time, std::int64_t step, const ParticleSnapshot& snapshot,
                    const std::vector<BondSnapshot>& bonds, const std::vector<FrameMesh>& meshes);
+  /// The same with the scene's rigid clumps: `clumps` holds the templates and
+  /// integration_columns of the scene and the bodies as the backend has them now
+  /// (Backend::read_clumps, each with its body_state from Backend::read_clump_body_states where
+  /// the backend gives one: all bodies or none). The frame gets a clumps group; no bodies: none.
+  /// Throws OutputError for a body whose template or members are not in the frame.
+  void write_frame(double time, std::int64_t step, const ParticleSnapshot& snapshot,
+                   const std::vector<BondSnapshot>& bonds, const std::vector<FrameMesh>& meshes,
+                   const ClumpSet& clumps);
   /// Appends one time-history row (one value per column, in column order), to HDF5 and CSV.
   void append_history(const std::vector<double>& row);
   /// Records how the run ended ("completed", "interrupted", "blew_up", "failed") and closes.
@@ -112,6 +132,11 @@ class RunWriter {
   RunPaths paths_;
   std::unique_ptr<Impl> impl_;
 };
+
+/// What a frame stores of the clumps now: the scene's templates and integration_columns, the
+/// backend's bodies (read_clumps) with their exact state (read_clump_body_states, where the
+/// backend gives one per body). Empty bodies for a scene without clumps.
+ClumpSet clumps_now(const Backend& backend, const ClumpSet& scene_clumps);
 
 /// An error while writing output (disk full, folder not writable).
 class OutputError : public Error {
@@ -131,6 +156,13 @@ struct RunFrame {
   std::vector<BondSnapshot> bonds;    ///< its intact bonds with their state, ascending (i, j)
   std::int64_t broken_bonds = 0;      ///< bonds broken by the time of the frame
   std::vector<FrameMesh> meshes;      ///< the frame's meshes group (empty without one)
+  /// The frame's clumps group (false in files without one: every file written before clumps
+  /// were stored, and every run without clumps).
+  bool has_clumps = false;
+  /// Its templates (by name, in the run's order), integration_columns and the bodies: records
+  /// with their body_state where the file has them (has_body_states).
+  ClumpSet clumps;
+  std::vector<std::int32_t> member_clump;  ///< per particle: its clump, -1 for a free sphere
 };
 
 /// Reads frame `index` of a run file (negative: from the end, -1 = last). Throws OutputError
