@@ -9,6 +9,7 @@ add_library(touchdown_regolith
   bed_statistics.cpp
   bond_creation.cpp
   bed_generator.cpp
+  bed_fabric.cpp
   bed_file.cpp
   confined_compression.cpp
   angle_of_repose.cpp

@@ -8,7 +8,13 @@ namespace touchdown::regolith {
 
 std::string describe_bed(const GeneratedBed& bed, const BedSpec& spec) {
   const BedStatistics& s = bed.statistics;
-  return fmt::format(
+  // The lattice's text is unchanged (earlier files stay byte-identical); other placements say so.
+  const std::string placement =
+      spec.placement == BedPlacement::lattice
+          ? std::string()
+          : fmt::format("# placement {}, solid fraction {}, gap {} r_max\n", to_string(spec.placement),
+                        spec.placement_solid_fraction, spec.placement_gap);
+  return placement + fmt::format(
       "# touchdown regolith bed (gravity deposition)\n"
       "# seed {}, radii {} .. {} m, region [{}, {}] x [{}, {}] x [{}, {}] m, gravity [{}, {}, {}]\n"
       "# particle material '{}': E {} Pa, nu {}, density {} kg/m3, e {}, mu {}\n"

@@ -6,6 +6,7 @@
 #include <limits>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <fmt/core.h>
 
@@ -64,9 +65,106 @@ void validate(const BedSpec& s) {
   require_positive("kinetic_energy_tolerance", s.kinetic_energy_tolerance);
   require_positive("check_interval", s.check_interval);
   require_positive("max_settling_time", s.max_settling_time);
+  if (s.placement == BedPlacement::random) {
+    if (!(s.placement_solid_fraction > 0.0 && s.placement_solid_fraction <= 0.3)) {
+      reject(fmt::format("placement_solid_fraction = {} must be in (0, 0.3] (random sequential "
+                         "addition jams near 0.38)",
+                         s.placement_solid_fraction));
+    }
+    if (!(s.placement_gap >= 0.0 && s.placement_gap <= 1.0)) {
+      reject(fmt::format("placement_gap = {} must be in [0, 1]", s.placement_gap));
+    }
+  }
 }
 
+/// Random sequential addition (BedPlacement::random): centres drawn uniformly in the column
+/// above the floor, each redrawn until its bounding sphere keeps `gap` from every earlier one and
+/// from the walls. A linked-cell grid of cells 2 b_max + gap finds the earlier ones near a draw.
+class RandomPlacer {
+ public:
+  RandomPlacer(Vec3 lower, Vec3 upper, double largest_bounding_radius, double gap, double column_height)
+      : lower_(lower), upper_(upper), gap_(gap), cell_(2.0 * largest_bounding_radius + gap),
+        top_(lower.z + largest_bounding_radius + gap + column_height) {
+    const auto cells_along = [this](double length) {
+      return std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(length / cell_)) + 1);
+    };
+    nx_ = cells_along(upper.x - lower.x);
+    ny_ = cells_along(upper.y - lower.y);
+    nz_ = cells_along(top_ - lower.z);
+    head_.assign(static_cast<std::size_t>(nx_ * ny_ * nz_), -1);
+  }
+
+  /// A free centre for a bounding sphere of radius b, drawn from `random` (three uniforms a
+  /// draw); throws InvalidSceneError after max_draws failures.
+  Vec3 place(double b, SplitMix64& random, std::int64_t grain, double solid_fraction) {
+    const double margin = b + gap_;
+    const Vec3 lo{lower_.x + margin, lower_.y + margin, lower_.z + margin};
+    const Vec3 hi{upper_.x - margin, upper_.y - margin, top_};
+    constexpr int max_draws = 100000;
+    for (int draw = 0; draw < max_draws; ++draw) {
+      const Vec3 x{lo.x + (hi.x - lo.x) * random.uniform(), lo.y + (hi.y - lo.y) * random.uniform(),
+                   lo.z + (hi.z - lo.z) * random.uniform()};
+      if (is_free(x, b)) {
+        insert(x, b);
+        return x;
+      }
+    }
+    reject(fmt::format("random placement: no free position for grain {} after {} draws at "
+                       "placement_solid_fraction = {}; lower it",
+                       grain, max_draws, solid_fraction));
+  }
+
+ private:
+  std::int64_t index_along(double offset, std::int64_t count) const {
+    return std::clamp<std::int64_t>(static_cast<std::int64_t>(std::floor(offset / cell_)), 0, count - 1);
+  }
+  std::int64_t cell_of(Vec3 x) const {
+    return (index_along(x.z - lower_.z, nz_) * ny_ + index_along(x.y - lower_.y, ny_)) * nx_ +
+           index_along(x.x - lower_.x, nx_);
+  }
+  bool is_free(Vec3 x, double b) const {
+    const std::int64_t cx = index_along(x.x - lower_.x, nx_), cy = index_along(x.y - lower_.y, ny_),
+                       cz = index_along(x.z - lower_.z, nz_);
+    for (std::int64_t z = std::max<std::int64_t>(0, cz - 1); z <= std::min(nz_ - 1, cz + 1); ++z) {
+      for (std::int64_t y = std::max<std::int64_t>(0, cy - 1); y <= std::min(ny_ - 1, cy + 1); ++y) {
+        for (std::int64_t c = std::max<std::int64_t>(0, cx - 1); c <= std::min(nx_ - 1, cx + 1); ++c) {
+          for (std::int32_t k = head_[static_cast<std::size_t>((z * ny_ + y) * nx_ + c)]; k >= 0;
+               k = next_[static_cast<std::size_t>(k)]) {
+            const double reach = b + bounding_[static_cast<std::size_t>(k)] + gap_;
+            if (squared_norm(centre_[static_cast<std::size_t>(k)] - x) < reach * reach) return false;
+          }
+        }
+      }
+    }
+    return true;
+  }
+  void insert(Vec3 x, double b) {
+    const auto c = static_cast<std::size_t>(cell_of(x));
+    next_.push_back(head_[c]);
+    head_[c] = static_cast<std::int32_t>(centre_.size());
+    centre_.push_back(x);
+    bounding_.push_back(b);
+  }
+
+  Vec3 lower_, upper_;
+  double gap_, cell_, top_;
+  std::int64_t nx_ = 1, ny_ = 1, nz_ = 1;
+  std::vector<std::int32_t> head_, next_;
+  std::vector<Vec3> centre_;
+  std::vector<double> bounding_;
+};
+
 }  // namespace
+
+const char* to_string(BedPlacement placement) {
+  return placement == BedPlacement::random ? "random" : "lattice";
+}
+
+BedPlacement parse_bed_placement(const std::string& name, const std::string& key) {
+  if (name == "lattice") return BedPlacement::lattice;
+  if (name == "random") return BedPlacement::random;
+  throw InvalidSceneError(fmt::format("{} = '{}': must be 'lattice' or 'random'", key, name));
+}
 
 double SizeDistribution::mean_volume() const {
   const double a = min_radius, b = max_radius;
@@ -107,9 +205,9 @@ Scene deposition_scene(const BedSpec& spec) {
           : static_cast<std::int64_t>(std::ceil(spec.assumed_solid_fraction * size.x * size.y *
                                                 size.z /
                                                 (clump_volume_factor * spec.sizes.mean_volume())));
-  // A loose lattice: cells of 2.2 r_max, each sphere jittered inside its cell so that no two
-  // overlap and none touches a wall; layers stack upwards from the floor. A clump of reach B:
-  // cells of 2.2 B r_max.
+  // The lattice (BedPlacement::lattice): cells of 2.2 r_max, each sphere jittered inside its cell
+  // so that no two overlap and none touches a wall; layers stack upwards from the floor. A clump
+  // of reach B: cells of 2.2 B r_max (r_max below is then B r_max, the largest bounding radius).
   const double r_max = spec.sizes.max_radius * reach;
   const double cell = 2.2 * r_max;
   const auto per_row = static_cast<std::int64_t>(std::floor(size.x / cell));
@@ -122,18 +220,39 @@ Scene deposition_scene(const BedSpec& spec) {
   // lattice's symmetry without adding much energy.
   const double kick = 0.01 * std::sqrt(2.0 * norm(spec.gravity) * 2.0 * r_max);
   const auto symmetric = [&random]() { return 2.0 * random.uniform() - 1.0; };
+  // Random placement: the column height at which the grains' bounding spheres (reach B times the
+  // drawn radius) fill placement_solid_fraction of the volume their centres can reach.
+  std::optional<RandomPlacer> placer;
+  if (spec.placement == BedPlacement::random) {
+    const double gap = spec.placement_gap * r_max;
+    const double reach_x = size.x - 2.0 * (r_max + gap), reach_y = size.y - 2.0 * (r_max + gap);
+    if (!(reach_x > 0.0 && reach_y > 0.0)) {
+      reject(fmt::format("random placement: region ({} x {} m) must be wider than a grain's "
+                         "bounding diameter plus the gaps ({} m)",
+                         size.x, size.y, 2.0 * (r_max + gap)));
+    }
+    const double bounding_volume =
+        static_cast<double>(count) * reach * reach * reach * spec.sizes.mean_volume();
+    const double height = bounding_volume / (spec.placement_solid_fraction * reach_x * reach_y);
+    placer.emplace(lo, hi, r_max, gap, height);
+  }
   for (std::int64_t k = 0; k < count; ++k) {
-    const std::int64_t layer = k / (nx * ny);
-    const std::int64_t in_layer = k % (nx * ny);
-    const std::int64_t a = in_layer % nx, b = in_layer / nx;
     const double radius = spec.sizes.min_radius +
                           (spec.sizes.max_radius - spec.sizes.min_radius) * random.uniform();
-    const double ja = std::min(jitter, 0.5 * pitch_x - r_max) * symmetric();
-    const double jb = std::min(jitter, 0.5 * pitch_y - r_max) * symmetric();
-    const double jc = jitter * symmetric();
-    const Vec3 centre{lo.x + (static_cast<double>(a) + 0.5) * pitch_x + ja,
-                      lo.y + (static_cast<double>(b) + 0.5) * pitch_y + jb,
-                      lo.z + (static_cast<double>(layer) + 0.5) * cell + jc};
+    Vec3 centre;
+    if (placer) {
+      centre = placer->place(reach * radius, random, k, spec.placement_solid_fraction);
+    } else {
+      const std::int64_t layer = k / (nx * ny);
+      const std::int64_t in_layer = k % (nx * ny);
+      const std::int64_t a = in_layer % nx, b = in_layer / nx;
+      const double ja = std::min(jitter, 0.5 * pitch_x - r_max) * symmetric();
+      const double jb = std::min(jitter, 0.5 * pitch_y - r_max) * symmetric();
+      const double jc = jitter * symmetric();
+      centre = Vec3{lo.x + (static_cast<double>(a) + 0.5) * pitch_x + ja,
+                    lo.y + (static_cast<double>(b) + 0.5) * pitch_y + jb,
+                    lo.z + (static_cast<double>(layer) + 0.5) * cell + jc};
+    }
     const Vec3 velocity{kick * symmetric(), kick * symmetric(), kick * symmetric()};
     if (!spec.clump_shape) {
       scene.particles.add(centre, radius, 0, velocity);

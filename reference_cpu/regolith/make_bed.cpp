@@ -15,6 +15,7 @@
 #include <fmt/core.h>
 
 #include "touchdown/errors.hpp"
+#include "touchdown/regolith/bed_fabric.hpp"
 #include "touchdown/regolith/bed_file.hpp"
 #include "touchdown/regolith/bed_generator.hpp"
 #include "touchdown/regolith/domain_size.hpp"
@@ -60,9 +61,17 @@ int main(int argc, char** argv) {
   app.add_option("--threads", threads, "CPU threads (0: all)");
   app.add_option("--out", out_dir, "output folder");
   app.add_option("--name", name, "output file stem");
+  std::string placement = "lattice";
+  app.add_option("--placement", placement,
+                 "lattice (default; settles into vertical columns) or random (random sequential "
+                 "addition; docs/verification/soil_calibration.md section 12)")
+      ->check(CLI::IsMember({"lattice", "random"}));
+  app.add_option("--placement-fraction", spec.placement_solid_fraction,
+                 "random placement: bounding-sphere solid fraction of the placement column");
   CLI11_PARSE(app, argc, argv);
 
   try {
+    spec.placement = regolith::parse_bed_placement(placement, "--placement");
     spec.wall_material = spec.particle_material;
     spec.sizes = {radii[0], radii[1]};
     spec.gravity = {0.0, 0.0, -gravity};
@@ -84,6 +93,11 @@ int main(int argc, char** argv) {
     }
     const regolith::GeneratedBed bed = regolith::generate_bed(spec);
     fmt::print("{}", regolith::describe_bed(bed, spec));
+    const regolith::BedFabric f = regolith::measure_fabric(bed.scene);
+    fmt::print("fabric: {} contacts, within {:g} deg of vertical {:.4f} (isotropic {:.4f}, smooth "
+               "{:.4f}), F_zz {:.4f}, a_c {:.3f}, column excess {:.2f}\n",
+               f.contacts, f.cone_degrees, f.vertical_fraction, f.isotropic_vertical_fraction,
+               f.smooth_vertical_fraction, f.fabric_zz, f.vertical_anisotropy, f.column_excess);
     const auto path = regolith::save_bed(bed, spec, out_dir, name);
     fmt::print("saved {}\n", path.string());
     return 0;

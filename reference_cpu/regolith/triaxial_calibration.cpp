@@ -106,7 +106,22 @@ int main(int argc, char** argv) {
                  "(spacing + 2) / 2; tetra: the edge)")
       ->check(CLI::Range(0.05, 2.0));
   app.add_flag("--envelope", envelope, "fit c and phi over the confining stresses of each soil");
+  std::string placement = "lattice";
+  app.add_option("--placement", placement,
+                 "deposition placement: lattice (default; builds vertical columns) or random "
+                 "(random sequential addition, no columns; soil_calibration.md section 12)")
+      ->check(CLI::IsMember({"lattice", "random"}));
   CLI11_PARSE(app, argc, argv);
+  spec.placement = regolith::parse_bed_placement(placement, "--placement");
+  fmt::print("placement: {}\n", placement);
+  // Each run's deposited fabric, printed before its row (also for a run that stops later).
+  spec.on_deposited = [](const regolith::BedFabric& f) {
+    fmt::print("  deposited fabric: {} contacts, within {:g} deg of vertical {:.4f} (isotropic "
+               "{:.4f}, smooth {:.4f}), F_zz {:.4f}, a_c {:.3f}, column excess {:.2f}\n",
+               f.contacts, f.cone_degrees, f.vertical_fraction, f.isotropic_vertical_fraction,
+               f.smooth_vertical_fraction, f.fabric_zz, f.vertical_anisotropy, f.column_excess);
+    std::fflush(stdout);
+  };
   if (bond_modulus > 0.0) spec.bonding.settings.youngs_modulus = bond_modulus;
   if (bond_poisson_ratio >= -1.0) spec.bonding.settings.poisson_ratio = bond_poisson_ratio;
   spec.bonding.stage = bond_before ? regolith::TriaxialBondStage::before_consolidation

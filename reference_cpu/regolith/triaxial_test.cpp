@@ -281,11 +281,14 @@ TriaxialResult triaxial_test(const TriaxialSpec& spec) {
   bed_spec.kinetic_energy_tolerance = spec.deposition_kinetic_tolerance;
   bed_spec.max_settling_time = spec.max_deposition_time;
   bed_spec.clump_shape = spec.clump_shape;
+  bed_spec.placement = spec.placement;
   const GeneratedBed bed = generate_bed(bed_spec);
   out.deposited_porosity = bed.statistics.porosity;
 
   // Strike-off and the closed box: frictionless planes (no wall friction carries load).
   const double cut = std::min(side, bed.statistics.core_upper);
+  out.deposited_fabric = measure_fabric(bed.scene, 10.0, -1e300, cut);
+  if (spec.on_deposited) spec.on_deposited(out.deposited_fabric);
   Scene scene;
   Material wall = spec.soil;
   wall.name = "wall";

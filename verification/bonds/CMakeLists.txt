@@ -57,3 +57,8 @@ if(TARGET touchdown_regolith)
   touchdown_add_test(NAME bonds_mohr_coulomb_fit_test SOURCES mohr_coulomb_fit_test.cpp
                      LIBS touchdown_regolith fmt::fmt)
 endif()
+# The deposited beds' contact fabric and the random placement (soil_calibration.md section 12).
+if(TARGET touchdown_regolith)
+  touchdown_add_test(NAME bonds_regolith_fabric_test SOURCES regolith_fabric_test.cpp
+                     LIBS touchdown_regolith)
+endif()

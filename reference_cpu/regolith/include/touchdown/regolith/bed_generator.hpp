@@ -1,14 +1,15 @@
 #pragma once
 /// \file
-/// Bed generation by gravity deposition: spheres of a given size distribution are placed on a
-/// loose jittered lattice in a box (floor and four side walls), fall under gravity through any
-/// backend (make_backend), and are run until the kinetic energy is negligible. The result is a
+/// Bed generation by gravity deposition: spheres of a given size distribution are placed in a box
+/// (floor and four side walls) on a loose jittered lattice or at random (BedPlacement), fall under
+/// gravity through any backend (make_backend), and are run until the kinetic energy is negligible. The result is a
 /// scene with the settled particles at rest and the box's planes, plus the bed's statistics.
 /// Everything random comes from one seed through a fully specified generator (SplitMix64), so a
 /// bed is reproducible bit for bit on any platform with the same backend build.
 
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "touchdown/backend.hpp"
 #include "touchdown/regolith/bed_statistics.hpp"
@@ -25,6 +26,27 @@ struct SizeDistribution {
   /// Mean sphere volume, m^3: (pi/3) (b^4 - a^4) / (b - a) for a < b, (4/3) pi a^3 for a = b.
   double mean_volume() const;
 };
+
+/// Where the grains start before they fall (docs/verification/soil_calibration.md, section 12).
+enum class BedPlacement {
+  /// Layers of a lattice of cells 2.2 r_max (2.2 B r_max for clumps of reach B), each grain
+  /// jittered by at most 0.1 r_max in its cell. The whole lattice falls as one and every grain
+  /// lands on the one below it: the settled bed is built of near-vertical columns (lateral
+  /// offsets <= 0.2 r_max; with rolling resistance they do not buckle). The default, bit for bit
+  /// as before.
+  lattice,
+  /// Random sequential addition: each grain in turn at a uniformly random position in a column of
+  /// the box's cross-section, redrawn until its bounding sphere (B r for clumps) overlaps none
+  /// placed before and no wall; the column is tall enough that the bounding spheres fill
+  /// placement_solid_fraction of the centres' reachable volume. No grain starts above another,
+  /// so no columns form.
+  random,
+};
+
+/// "lattice" or "random".
+const char* to_string(BedPlacement placement);
+/// The inverse of to_string; InvalidSceneError naming `key` for any other name.
+BedPlacement parse_bed_placement(const std::string& name, const std::string& key = "placement");
 
 struct BedSpec {
   Material particle_material;
@@ -56,6 +78,16 @@ struct BedSpec {
   /// at any orientation. The count from assumed_solid_fraction uses the union's volume. Unset:
   /// spheres, bit for bit as before.
   std::optional<ClumpTemplate> clump_shape;
+  /// Lattice (default) or random placement (BedPlacement).
+  BedPlacement placement = BedPlacement::lattice;
+  /// Random placement: the grains' bounding spheres fill this fraction of the volume their
+  /// centres can reach, in (0, 0.3]. 0.25 is well below random sequential addition's jamming
+  /// limit (0.38 for equal spheres), so a free position is found in a few draws; the lattice
+  /// fills about 0.34 of its box with the same measure.
+  double placement_solid_fraction = 0.25;
+  /// Random placement: gap kept between bounding spheres and from the walls, in r_max B (the
+  /// grains start apart, as on the lattice).
+  double placement_gap = 0.05;
 };
 
 struct GeneratedBed {
@@ -72,8 +104,8 @@ struct GeneratedBed {
   double final_kinetic_ratio = 0.0;  ///< KE / (M |g| d_max) at the end
 };
 
-/// The deposition scene before anything moves: spheres on the jittered lattice above the floor,
-/// with small random velocities. Throws InvalidSceneError for an impossible spec (box narrower
+/// The deposition scene before anything moves: spheres on the jittered lattice (or at random)
+/// above the floor, with small random velocities. Throws InvalidSceneError for an impossible spec (box narrower
 /// than a sphere, bad sizes or fractions).
 Scene deposition_scene(const BedSpec& spec);
 

@@ -21,11 +21,13 @@
 /// capped so that the wall never drives the sample faster than a quasi-static rate.
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <vector>
 
 #include "touchdown/backend.hpp"
 #include "touchdown/bonds.hpp"
+#include "touchdown/regolith/bed_fabric.hpp"
 #include "touchdown/regolith/bed_generator.hpp"
 #include "touchdown/scene.hpp"
 
@@ -110,6 +112,11 @@ struct TriaxialSpec {
   /// volume-equivalent diameter d_mean (V_union / V_sphere)^(1/3), and the strike-off keeps the
   /// clumps whose centre of mass lies below the cut. Unset: spheres, as before.
   std::optional<ClumpTemplate> clump_shape;
+  /// The deposition's placement (BedSpec::placement; default the lattice, as before).
+  BedPlacement placement = BedPlacement::lattice;
+  /// Called with the settled bed's fabric (the contacts below the strike-off cut) before the
+  /// sample is closed, so that a caller sees it even when the test stops later. Optional.
+  std::function<void(const BedFabric&)> on_deposited;
   std::uint64_t seed = 1;
   double time_step_fraction = 0.2;  ///< of the Rayleigh step
   TriaxialBonding bonding;
@@ -147,6 +154,8 @@ struct TriaxialResult {
   /// (between clumps) / clumps (two clumps touching at two member pairs count two).
   double initial_coordination = 0.0;
   double deposited_porosity = 0.0;    ///< the bed's core porosity before the strike-off
+  /// The settled bed's contact fabric below the strike-off cut (measure_fabric, cone 10 deg).
+  BedFabric deposited_fabric;
   /// Over the hold: mean stress at its start and end (Pa), and the kinetic energy at its end
   /// relative to sigma_3 V (a measure of rocking).
   double hold_stress_start = 0.0;
