@@ -427,6 +427,134 @@ INSTANTIATE_TEST_SUITE_P(Targets, ClumpEquivalence, testing::ValuesIn(params()),
                          TargetCaseName());
 
 // ---------------------------------------------------------------------------------------------
+// Restarts (docs/scene-format.md "Clumps in frames"): what `particles: - from_run` makes of a
+// frame, built here from a backend's read-back directly: the particles' state and the clumps'
+// records with their exact body states (Clump::body_state, read_clump_body_states).
+
+Scene clump_restart_scene(const Scene& base, const Backend& from) {
+  Scene out = base;
+  const ParticleSnapshot p = from.read_particles();
+  out.particles.position = p.particles.position;
+  out.particles.velocity = p.particles.velocity;
+  out.particles.angular_velocity = p.particles.angular_velocity;
+  out.clumps.bodies = from.read_clumps();
+  const std::vector<ClumpBodyState> states = from.read_clump_body_states();
+  EXPECT_EQ(states.size(), out.clumps.bodies.size());
+  for (std::size_t c = 0; c < states.size() && c < out.clumps.bodies.size(); ++c) {
+    out.clumps.bodies[c].body_state = states[c];
+  }
+  return out;
+}
+
+/// The settling bed with contacts that keep no state a frame lacks (restitution 1: no damping,
+/// which the set-up would evaluate with full-step velocities; friction and rolling friction 0: no
+/// tangential or rolling springs), so that a restart can continue its own run bitwise.
+Scene stateless_settling_bed() {
+  Scene s = settling_bed();
+  for (Material& m : s.materials) {
+    m.restitution = 1.0;
+    m.friction = 0.0;
+    m.rolling_friction = 0.0;
+    m.rolling_model = RollingModel::constant_torque;
+  }
+  return s;
+}
+
+bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+bool same_bits(Vec3 a, Vec3 b) { return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z); }
+
+/// Particles and clump body states whose bits differ between two backends.
+int differing_states(const Backend& a, const Backend& b) {
+  int out = 0;
+  const ParticleSnapshot pa = a.read_particles(), pb = b.read_particles();
+  for (std::size_t i = 0; i < pa.particles.size(); ++i) {
+    out += !same_bits(pa.particles.position[i], pb.particles.position[i]) ||
+           !same_bits(pa.particles.velocity[i], pb.particles.velocity[i]) ||
+           !same_bits(pa.particles.angular_velocity[i], pb.particles.angular_velocity[i]);
+  }
+  const std::vector<ClumpBodyState> ca = a.read_clump_body_states(), cb = b.read_clump_body_states();
+  EXPECT_EQ(ca.size(), cb.size());
+  for (std::size_t c = 0; c < ca.size() && c < cb.size(); ++c) {
+    const mbd::Quaternion& qa = ca[c].body_orientation;
+    const mbd::Quaternion& qb = cb[c].body_orientation;
+    out += !same_bits(ca[c].centre_of_mass, cb[c].centre_of_mass) ||
+           !same_bits(ca[c].centre_velocity, cb[c].centre_velocity) ||
+           !same_bits(ca[c].angular_momentum, cb[c].angular_momentum) || !same_bits(qa.w, qb.w) ||
+           !same_bits(qa.x, qb.x) || !same_bits(qa.y, qb.y) || !same_bits(qa.z, qb.z);
+  }
+  return out;
+}
+
+class ClumpRestart : public testing::TestWithParam<Target> {
+ protected:
+  void SetUp() override {
+    const std::string reason = skip_reason(GetParam());
+    if (!reason.empty()) GTEST_SKIP() << reason;
+    if (GetParam().precision == Precision::mixed) {
+      // The set-up path is the same code in both modes; the float contact law's trajectories
+      // are compared within bounds by ClumpEquivalence, not bitwise.
+      GTEST_SKIP() << "bitwise restarts are checked in double precision";
+    }
+  }
+};
+
+/// The bed run N steps on the reference, restarted from its read-back on the reference and on
+/// the backend under test: the same state at the set-up and after M steps, bitwise on the
+/// emulation (the set-up takes the given body state on both: dem_setup::take_clump_body_state).
+TEST_P(ClumpRestart, RestartMatchesTheReferenceRestart) {
+  const Scene scene = settling_bed();
+  BackendOptions options;
+  options.threads = 1;
+  const auto first = make_cpu_dem_backend(scene, options);
+  first->advance(1500);
+  const Scene restart = clump_restart_scene(scene, *first);
+  const auto reference = make_cpu_dem_backend(restart, options);
+  const auto tested = make_target(GetParam(), restart);
+  EXPECT_EQ(differing_states(*first, *reference), 0) << "the reference's set-up moved the state";
+  EXPECT_EQ(differing_states(*reference, *tested), 0) << "at the set-up";
+  reference->advance(700);
+  tested->advance(700);
+  if (!GetParam().on_device) {
+    EXPECT_EQ(differing_states(*reference, *tested), 0) << "after 700 steps";
+  }
+  EXPECT_GT(reference->contact_statistics().particle_contacts, 10) << "the bed is not packed";
+}
+
+/// On the backend under test: N + M steps against N steps, a restart from its own read-back and
+/// M steps, in the stateless bed: bitwise (on the device too: the same kernels on the same
+/// state; not yet run on a device). The control: the records alone (no body states) part.
+TEST_P(ClumpRestart, RestartContinuesTheUninterruptedRun) {
+  const Scene scene = stateless_settling_bed();
+  const std::int64_t before = 1500, after = 1500;
+  const auto whole = make_target(GetParam(), scene);
+  whole->advance(before);
+  Scene restart = clump_restart_scene(scene, *whole);
+  Scene records_only = restart;
+  for (Clump& c : records_only.clumps.bodies) c.body_state.reset();
+  // Elastic grains bounce rather than pack: the contacts are counted every 10 steps after the
+  // restart, where they must be for the test to mean anything.
+  std::int64_t contacts = 0;
+  for (std::int64_t k = 0; k < after / 10; ++k) {
+    whole->advance(10);
+    contacts += whole->contact_statistics().particle_contacts;
+  }
+  std::printf("  %lld particle contacts seen every 10 steps after the restart\n",
+              static_cast<long long>(contacts));
+  EXPECT_GT(contacts, 100) << "too few collisions after the restart";
+  const auto restarted = make_target(GetParam(), restart);
+  restarted->advance(after);
+  EXPECT_EQ(differing_states(*whole, *restarted), 0) << "after the restart";
+  const auto control = make_target(GetParam(), records_only);
+  control->advance(after);
+  const int parted = differing_states(*whole, *control);
+  std::printf("  restarted from the records alone: %d particles and clumps differ\n", parted);
+  EXPECT_GT(parted, 0) << "the control does not part: the test could not fail";
+}
+
+INSTANTIATE_TEST_SUITE_P(Targets, ClumpRestart, testing::ValuesIn(targets_of_this_build()),
+                         target_name);
+
+// ---------------------------------------------------------------------------------------------
 // What is refused
 
 class ClumpRefusal : public testing::TestWithParam<Target> {};
