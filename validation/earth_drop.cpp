@@ -108,6 +108,9 @@ struct Options {
   /// radius, member centres member_spacing radii apart.
   std::string grain = "sphere";
   double member_spacing = 1.0;
+  /// The deposition's placement (regolith::BedPlacement): lattice (default; its beds settle into
+  /// vertical columns) or random (soil_calibration.md section 12).
+  std::string placement = "lattice";
   // The domain: one bed under the whole lander.
   double margin = 0.5;  ///< m of bed beyond the footpad rims on every side
   double depth = 0.8;   ///< m
@@ -238,8 +241,11 @@ constexpr std::uint64_t cache_magic = 0x314445424e574454ULL;  // "TDWNBED1"
 constexpr std::uint64_t clump_cache_magic = 0x314c43424e574454ULL;  // "TDWNBCL1"
 
 std::array<double, 9> cache_key(const Options& o, double side) {
+  // Slot 6: the seed, or -(seed + 1) for a random placement, so that lattice caches keep their
+  // key and neither placement's bed is read as the other's.
+  const double seed = static_cast<double>(o.seed);
   return {o.radius, o.radius_spread, side, o.depth, o.sphere_density, o.gravity,
-          static_cast<double>(o.seed), o.youngs_modulus, o.settle_fraction};
+          o.placement == "random" ? -(seed + 1.0) : seed, o.youngs_modulus, o.settle_fraction};
 }
 
 std::array<double, 11> clump_cache_key(const Options& o, double side) {
@@ -261,7 +267,7 @@ void read_clump_cache(std::ifstream& in, const Options& o, double side, std::vec
   if (key != clump_cache_key(o, side)) {
     throw InvalidSceneError(fmt::format(
         "--bed-cache {}: a clump bed of {} members per clump at member spacing {} or made with "
-        "another radius, spread, size, density, gravity, seed, E or settling step; this run asks "
+        "another radius, spread, size, density, gravity, seed, placement, E or settling step; this run asks "
         "for --grain {} --member-spacing {}",
         o.bed_cache, key[9], key[10], o.grain, o.member_spacing));
   }
@@ -319,8 +325,8 @@ bool read_cache(const Options& o, double side, ParticleArrays& particles, std::v
   if (!in || magic != cache_magic) throw InvalidSceneError("--bed-cache " + o.bed_cache + ": not a bed cache");
   if (key != cache_key(o, side)) {
     throw InvalidSceneError("--bed-cache " + o.bed_cache +
-                            ": made with another radius, spread, size, density, gravity, seed, E "
-                            "or settling step");
+                            ": made with another radius, spread, size, density, gravity, seed, "
+                            "placement, E or settling step");
   }
   std::vector<double> data(4 * count);
   in.read(reinterpret_cast<char*>(data.data()), static_cast<std::streamsize>(data.size() * sizeof(double)));
@@ -360,6 +366,7 @@ Bed make_bed(const Options& o, double side) {
   spec.backend = o.backend == "cuda" ? BackendKind::cuda : BackendKind::cpu;
   spec.options.precision = o.precision == "mixed" ? Precision::mixed : Precision::double_precision;
   spec.clump_shape = grain_shape(o);
+  spec.placement = regolith::parse_bed_placement(o.placement, "--placement");
   Bed bed;
   bed.side = side;
   if (!o.bed_cache.empty()) {
@@ -790,7 +797,7 @@ int run(const Options& o) {
   text += fmt::format("levelled: {}\n", o.level);
   // The grain; for clumps the count of clumps and the solid fraction of their unions (the
   // members' porosity below counts a clump's overlaps twice).
-  text += fmt::format("grain: {}\n", o.grain);
+  text += fmt::format("grain: {}\nplacement: {}\n", o.grain, o.placement);
   if (!soil.clumps.empty()) {
     const ClumpMassProperties unit = clump_mass_properties(soil.clumps.templates[0], soil.clumps.integration_columns);
     double union_volume = 0.0, member_volume = 0.0;
@@ -916,6 +923,10 @@ int main(int argc, char** argv) {
   app.add_option("--member-spacing", o.member_spacing,
                  "clump grains: distance between member centres in radii (dimer: aspect (spacing + 2) / 2; "
                  "tetra: the edge)");
+  app.add_option("--placement", o.placement,
+                 "deposition placement: lattice (default; settles into vertical columns) or random (random "
+                 "sequential addition, no columns; docs/verification/soil_calibration.md section 12)")
+      ->check(CLI::IsMember({"lattice", "random"}));
   app.add_option("--margin", o.margin, "bed beyond the footpad rims on each side, m");
   app.add_option("--depth", o.depth, "bed depth, m");
   app.add_option("--seed", o.seed, "deposition seed");
