@@ -65,6 +65,9 @@ def main():
         soil = s.get('soil', 'bonded')
         if float(s.get('rolling_friction', '0')) > 0.0:
             soil += f", mu_r {float(s['rolling_friction']):g}"
+        # Clump grains (summaries since session 7): the shape; 'spheres' then counts members.
+        if s.get('grain', 'sphere') != 'sphere':
+            soil += f", {s['grain']} clumps (spacing {s['member_spacing']}, {s['clumps']} clumps)"
         print(f"| {stem.split('/')[-1]} | {soil} | {s['particles']} | {float(s['time_step_s']):.2e} | "
               f"{float(s['peak_leg_force_kN']):.1f} / {smooth / 1e3:.1f} | "
               f"{float(s['mean_max_pad_penetration_mm']):.1f} / {max(pen):.1f} | "
