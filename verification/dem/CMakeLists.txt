@@ -64,4 +64,7 @@ touchdown_add_test(NAME dem_clump_boundary_test SOURCES clump_boundary_test.cpp
 # Clump beds from the bed generator (reference_cpu/regolith).
 if(TARGET touchdown_regolith)
   touchdown_add_test(NAME dem_clump_bed_test SOURCES clump_bed_test.cpp LIBS touchdown_regolith)
+  # Bed statistics by grains: union volumes, contacts between clumps (known answers).
+  touchdown_add_test(NAME dem_clump_bed_statistics_test SOURCES clump_bed_statistics_test.cpp
+                     LIBS touchdown_regolith)
 endif()
