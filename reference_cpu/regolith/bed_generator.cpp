@@ -320,7 +320,8 @@ GeneratedBed generate_bed(const BedSpec& spec) {
   }
   const Vec3 size = spec.region.upper - spec.region.lower;
   out.statistics =
-      measure_bed(out.scene.particles, out.scene.materials, BedFrame{spec.region.lower.z, size.x * size.y});
+      measure_bed(out.scene.particles, out.scene.materials, BedFrame{spec.region.lower.z, size.x * size.y},
+                  out.scene.clumps);  // by grains: clumps' unions, contacts between grains
   out.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;

@@ -94,8 +94,8 @@ struct GeneratedBed {
   /// Materials (particle 0, wall 1), the box planes (floor, x-, x+, y-, y+) and the settled
   /// particles with zero velocities; gravity and time step as used. With clump grains, the
   /// settled clumps (scene.clumps, at rest) and their members as the particles. `statistics`
-  /// then treats the members as spheres (the overlaps of a clump's members count as solid twice
-  /// and as contacts); the triaxial test measures clump samples itself.
+  /// then counts grains (measure_bed with the clumps: each clump's union volume once, contacts
+  /// between grains only).
   Scene scene;
   BedStatistics statistics;
   double settling_time = 0.0;     ///< simulated s until settled
