@@ -22,7 +22,7 @@ std::string describe_bed(const GeneratedBed& bed, const BedSpec& spec) {
       "wall time {:.1f} s\n"
       "# porosity {:.4f} (core z {:.4g} .. {:.4g} m), bulk density {:.1f} kg/m3, bed height "
       "{:.4f} m,\n"
-      "# coordination {:.3f} (core {:.3f}), rattlers {:.3f}\n",
+      "# coordination {:.3f} (core {:.3f}), rattlers {:.3f}; {} grains ({} clumps)\n",
       spec.seed, spec.sizes.min_radius, spec.sizes.max_radius, spec.region.lower.x,
       spec.region.upper.x, spec.region.lower.y, spec.region.upper.y, spec.region.lower.z,
       spec.region.upper.z, spec.gravity.x, spec.gravity.y, spec.gravity.z,
@@ -31,7 +31,7 @@ std::string describe_bed(const GeneratedBed& bed, const BedSpec& spec) {
       spec.particle_material.restitution, spec.particle_material.friction, s.particle_count,
       bed.settling_time, bed.steps, bed.scene.time.step, bed.final_kinetic_ratio, bed.wall_seconds,
       s.porosity, s.core_lower, s.core_upper, s.bulk_density, s.bed_height, s.coordination_number,
-      s.core_coordination_number, s.rattler_fraction);
+      s.core_coordination_number, s.rattler_fraction, s.grain_count, bed.scene.clumps.bodies.size());
 }
 
 std::filesystem::path save_bed(const GeneratedBed& bed, const BedSpec& spec,
@@ -56,7 +56,9 @@ std::filesystem::path save_bed(const GeneratedBed& bed, const BedSpec& spec,
   snapshot.particles = bed.scene.particles;
   snapshot.force.assign(bed.scene.particles.size(), Vec3{});
   snapshot.torque.assign(bed.scene.particles.size(), Vec3{});
-  writer.write_frame(bed.settling_time, bed.steps, snapshot);
+  // A clump bed keeps its clumps (the frame's clumps group: templates, the settled records at
+  // rest, the member map), so that from_run gives them back as clumps, not as loose members.
+  writer.write_frame(bed.settling_time, bed.steps, snapshot, {}, {}, bed.scene.clumps);
   writer.close("completed", "settled bed");
   return paths.hdf5;
 }

@@ -44,7 +44,7 @@ if(TARGET touchdown_cpu_dem)
 endif()
 
 # Clumps in run files: restart bitwise from a frame, clump beds back as clumps, refusals.
-if(TARGET touchdown_cpu_dem)
+if(TARGET touchdown_regolith)
   touchdown_add_test(NAME io_clump_restart_test SOURCES clump_restart_test.cpp
-                     LIBS touchdown_io touchdown_backends fmt::fmt)
+                     LIBS touchdown_io touchdown_backends touchdown_regolith fmt::fmt)
 endif()

@@ -29,6 +29,7 @@
 #include "touchdown/io/run_driver.hpp"
 #include "touchdown/io/run_file.hpp"
 #include "touchdown/io/scene_file.hpp"
+#include "touchdown/regolith/bed_file.hpp"
 
 namespace touchdown::io::test {
 namespace {
@@ -289,6 +290,45 @@ time: {{step: {:.17g}, end: {:.17g}}}
   } catch (const InvalidSceneError& e) {
     EXPECT_NE(std::string(e.what()).find("overlaps particle"), std::string::npos) << e.what();
   }
+}
+
+TEST(ClumpRestart, AClumpBedFileComesBackAsClumps) {
+  // A bed saved by touchdown_make_bed's save_bed (records at rest, no body states: a bed is
+  // loaded at rest and its pose need not be bitwise) is given back as clumps by from_run.
+  const fs::path folder = fresh_folder("bedfile");
+  const double dt = probe_step(folder);
+  const SceneFile first = load_scene_text(first_scene(dt, 300.0 * dt), folder / "a.yaml");
+  const auto backend = make_backend(BackendKind::cpu, first.scene, one_thread());
+  backend->advance(300);
+  regolith::GeneratedBed bed;
+  bed.scene = first.scene;
+  bed.scene.particles = backend->read_particles().particles;
+  for (Vec3& v : bed.scene.particles.velocity) v = Vec3{};
+  for (Vec3& w : bed.scene.particles.angular_velocity) w = Vec3{};
+  bed.scene.clumps.bodies = backend->read_clumps();
+  for (Clump& c : bed.scene.clumps.bodies) {
+    c.velocity = Vec3{};
+    c.angular_velocity = Vec3{};
+  }
+  bed.statistics.grain_count = 7;
+  regolith::BedSpec spec;
+  const fs::path file = regolith::save_bed(bed, spec, folder, "bed");
+  const RunFrame frame = read_run_frame(file, -1);
+  ASSERT_TRUE(frame.has_clumps);
+  EXPECT_FALSE(frame.clumps.bodies[0].body_state.has_value());
+  const SceneFile loaded = load_scene_text(
+      fmt::format("{}particles:\n  - from_run: {{file: {}}}\ntime: {{step: {:.17g}, end: {:.17g}}}\n",
+                  kMaterials, file.string(), dt, 10.0 * dt),
+      folder / "load.yaml");
+  ASSERT_EQ(loaded.scene.clumps.bodies.size(), 6u);
+  for (std::size_t c = 0; c < 6; ++c) {
+    EXPECT_EQ(loaded.scene.clumps.bodies[c].first_particle, bed.scene.clumps.bodies[c].first_particle);
+    EXPECT_EQ(loaded.scene.clumps.bodies[c].position.z, bed.scene.clumps.bodies[c].position.z);
+  }
+  const auto again = make_backend(BackendKind::cpu, loaded.scene, one_thread());
+  const EnergyReport e = again->energies();
+  EXPECT_EQ(e.translational_kinetic + e.rotational_kinetic, 0.0);  // at rest, as a clump bed
+  EXPECT_NE(read_run_info(file).scene_text.find("7 grains (6 clumps)"), std::string::npos);
 }
 
 TEST(ClumpRestart, AFrameWithoutClumpsStillReads) {

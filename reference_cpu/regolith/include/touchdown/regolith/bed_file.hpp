@@ -2,7 +2,9 @@
 /// \file
 /// Saving a generated bed for reuse by scene files: a run file (io/, format "touchdown-run") with
 /// one frame holding the settled particles, which a scene loads with
-/// `particles: - from_run: {file: BED.h5}` (materials are matched by name).
+/// `particles: - from_run: {file: BED.h5}` (materials are matched by name). A clump bed's frame
+/// keeps its clumps (templates, the settled records at rest, the member map), which from_run
+/// restores as clumps.
 
 #include <filesystem>
 #include <string>
