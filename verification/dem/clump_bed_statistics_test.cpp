@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include "touchdown/clump_pose.hpp"
+#include "touchdown/regolith/bed_generator.hpp"
 #include "touchdown/regolith/bed_statistics.hpp"
 
 namespace touchdown::regolith {
@@ -126,8 +127,11 @@ TEST(ClumpBedStatistics, TheSphereCountOfTheSameBedIsWrong) {
   // The sphere count's solid fraction is the double-counting one (the same window, exact sphere
   // slices: to rounding, 1e-12).
   EXPECT_NEAR(1.0 - spheres.porosity, phi_spheres, 1e-12);
-  // It overstates the solid by the lens share, 2 V_s / V_union - 1 = 15.7 % here.
-  EXPECT_GT((1.0 - spheres.porosity) / (1.0 - clumps.porosity) - 1.0, 0.15);
+  // It overstates the solid by the lens: both are lattice averages, so their ratio is
+  // 2 V_s / V_union = 1.185 here, to the union integration's error (bound 1e-5 as above).
+  const double lens_ratio = 2.0 * v_sphere / v_union;
+  EXPECT_NEAR((1.0 - spheres.porosity) / (1.0 - clumps.porosity), lens_ratio, 1e-5 * lens_ratio);
+  EXPECT_GT(lens_ratio, 1.18);
   // Its contacts hold the one member pair per clump; per sphere, not per grain.
   const std::int64_t grains = l.nx * l.ny * l.layers;
   EXPECT_EQ(spheres.contacts, clumps.contacts + grains);
@@ -165,6 +169,55 @@ TEST(ClumpBedStatistics, UnionSliceVolumeMatchesSymmetryAndTheSphere) {
   const std::vector<Vec3> apart{{0.0, 0.0, 0.0}, {3.0 * r, 0.0, 0.0}};
   EXPECT_EQ(union_slice_volume(apart, {r, r}, -0.3 * r, 0.5 * r, 400),
             2.0 * sphere_slice_volume(0.0, r, -0.3 * r, 0.5 * r));
+}
+
+TEST(ClumpBedStatistics, AGeneratedDimerBedIsMeasuredByGrains) {
+  // A deposited bed of 150 aspect-1.5 dimers (dem_clump_bed_test's, seed 3): its statistics count
+  // grains. The sphere count of the same bed is printed beside it (docs/verification/
+  // soil_calibration.md section 11.5). Checks with known answers on a disordered bed: the solid
+  // volume is the sum of the unions; the sphere count's contacts are the grains' plus exactly one
+  // member pair per dimer (each dimer's members overlap, and two members of one clump are never
+  // counted by the grain count); its solid fraction is the grains' times at most the lens ratio.
+  BedSpec spec;
+  Material m = grain();
+  m.youngs_modulus = 48.8e6;
+  m.density = 1370.0;
+  m.restitution = 0.35;
+  m.friction = 0.44;
+  spec.particle_material = m;
+  spec.wall_material = m;
+  spec.wall_material.name = "wall";
+  spec.sizes = {0.0405, 0.0495};
+  ClumpTemplate dimer;
+  dimer.name = "dimer 1.5";
+  dimer.member_offsets = {{-0.5, 0.0, 0.0}, {0.5, 0.0, 0.0}};
+  dimer.member_radii = {1.0, 1.0};
+  spec.clump_shape = dimer;
+  spec.region = {{0.0, 0.0, 0.0}, {0.4, 0.4, 1.2}};
+  spec.particle_count = 150;
+  spec.seed = 3;
+  spec.kinetic_energy_tolerance = 1e-5;
+  spec.options.threads = 1;
+  const GeneratedBed bed = generate_bed(spec);
+  const Scene& s = bed.scene;
+  const BedFrame frame{0.0, 0.4 * 0.4};
+  const BedStatistics grains = bed.statistics;  // the generator measures by grains
+  const BedStatistics spheres = measure_bed(s.particles, s.materials, frame);
+  std::printf("150 dimers: porosity %.4f by grains, %.4f as spheres; coordination %.3f per grain "
+              "(core %.3f), %.3f per sphere; rattlers %.3f vs %.3f; contacts %lld vs %lld\n",
+              grains.porosity, spheres.porosity, grains.coordination_number,
+              grains.core_coordination_number, spheres.coordination_number,
+              grains.rattler_fraction, spheres.rattler_fraction,
+              static_cast<long long>(grains.contacts), static_cast<long long>(spheres.contacts));
+  EXPECT_EQ(grains.grain_count, 150);
+  double unions = 0.0;
+  const double v_unit = dimer_union_volume(1.0, 1.0);
+  for (const Clump& c : s.clumps.bodies) unions += v_unit * c.scale * c.scale * c.scale;
+  EXPECT_NEAR(grains.solid_volume, unions, 1e-5 * unions);  // the union integration's 1.7e-6
+  EXPECT_EQ(spheres.contacts, grains.contacts + 150);
+  const double lens_ratio = 2.0 * (4.0 / 3.0) * M_PI / v_unit;  // 2 V_s / V_union = 1.186
+  EXPECT_GT(grains.porosity, spheres.porosity);
+  EXPECT_LE((1.0 - spheres.porosity) / (1.0 - grains.porosity), lens_ratio * (1.0 + 1e-5));
 }
 
 TEST(ClumpBedStatistics, WithoutClumpsTheNumbersAreTheSpheresOnes) {
