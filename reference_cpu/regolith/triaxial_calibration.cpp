@@ -111,7 +111,19 @@ int main(int argc, char** argv) {
                  "deposition placement: lattice (default; builds vertical columns) or random "
                  "(random sequential addition, no columns; soil_calibration.md section 12)")
       ->check(CLI::IsMember({"lattice", "random"}));
+  bool live_records = false;
+  app.add_flag("--live-records", live_records,
+               "print each shear record as it is made (also those of a run that stops later)");
   CLI11_PARSE(app, argc, argv);
+  if (live_records) {
+    spec.on_record = [](const regolith::TriaxialRecord& c) {
+      fmt::print("  record: axial strain {:.4f} | volumetric {:+.4f} | sigma_1 {:.2f} kPa | sigma_3 "
+                 "{:.2f} kPa | porosity {:.4f} | phi {:.2f} deg\n",
+                 c.axial_strain, c.volumetric_strain, c.sigma_1 / 1e3, c.sigma_3 / 1e3, c.porosity,
+                 c.friction_angle_degrees);
+      std::fflush(stdout);
+    };
+  }
   spec.placement = regolith::parse_bed_placement(placement, "--placement");
   fmt::print("placement: {}\n", placement);
   // Each run's deposited fabric, printed before its row (also for a run that stops later).

@@ -500,6 +500,7 @@ TriaxialResult triaxial_test(const TriaxialSpec& spec) {
     r.porosity = 1.0 - solid_volume / b.volume();
     r.friction_angle_degrees = std::asin((r.sigma_1 - r.sigma_3) / (r.sigma_1 + r.sigma_3)) * kDegrees;
     out.records.push_back(r);
+    if (spec.on_record) spec.on_record(r);
     if (r.sigma_1 - r.sigma_3 > peak_deviator) {
       peak_deviator = r.sigma_1 - r.sigma_3;
       out.peak_deviator = r;

@@ -63,6 +63,8 @@ struct TriaxialBonding {
   double time_step_fraction = 0.1;
 };
 
+struct TriaxialRecord;
+
 struct TriaxialSpec {
   Material soil;  ///< sphere material (friction, restitution, rolling friction)
   SizeDistribution sizes;
@@ -117,6 +119,9 @@ struct TriaxialSpec {
   /// Called with the settled bed's fabric (the contacts below the strike-off cut) before the
   /// sample is closed, so that a caller sees it even when the test stops later. Optional.
   std::function<void(const BedFabric&)> on_deposited;
+  /// Called with each shear record as it is made (a run that stops later has shown its records
+  /// up to the stop). Optional.
+  std::function<void(const TriaxialRecord&)> on_record;
   std::uint64_t seed = 1;
   double time_step_fraction = 0.2;  ///< of the Rayleigh step
   TriaxialBonding bonding;
