@@ -1,5 +1,5 @@
 /// Bed statistics of clump beds (regolith::measure_bed with Scene::clumps; docs/verification/
-/// soil_calibration.md section 11.5): a clump is one grain whose solid is the union of its
+/// soil_calibration.md section 11.1): a clump is one grain whose solid is the union of its
 /// members and whose members' overlaps are not contacts. Known answers: a lattice of dimers
 /// whose union volume is the closed-form two-sphere union, in a core window that holds a whole
 /// number of lattice periods, with contacts only between neighbouring dimers; the count that
@@ -174,7 +174,7 @@ TEST(ClumpBedStatistics, UnionSliceVolumeMatchesSymmetryAndTheSphere) {
 TEST(ClumpBedStatistics, AGeneratedDimerBedIsMeasuredByGrains) {
   // A deposited bed of 150 aspect-1.5 dimers (dem_clump_bed_test's, seed 3): its statistics count
   // grains. The sphere count of the same bed is printed beside it (docs/verification/
-  // soil_calibration.md section 11.5). Checks with known answers on a disordered bed: the solid
+  // soil_calibration.md section 11.1). Checks with known answers on a disordered bed: the solid
   // volume is the sum of the unions; the sphere count's contacts are the grains' plus exactly one
   // member pair per dimer (each dimer's members overlap, and two members of one clump are never
   // counted by the grain count); its solid fraction is the grains' times at most the lens ratio.

@@ -18,7 +18,7 @@ struct BedFrame {
 
 /// A bed of rigid clumps and free spheres is measured by grains: a clump is one grain whose
 /// solid is the union of its members (their overlap counted once) and whose members' overlaps
-/// with each other are not contacts (docs/verification/soil_calibration.md section 11.5).
+/// with each other are not contacts (docs/verification/soil_calibration.md section 11.1).
 struct BedStatistics {
   std::int64_t particle_count = 0;  ///< spheres (clump members included)
   std::int64_t grain_count = 0;     ///< free spheres plus clumps (= particle_count without clumps)
