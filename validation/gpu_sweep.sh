@@ -152,6 +152,36 @@ run5() {  # run5 NAME ...: a session-5 row (as run), refused without MU_R
   fi
   run "$@"
 }
+# --- Session 7 rows (docs/validation.md, "Session 7: the first stage the test needs"); run only
+# them with ONLY=s7_. The test's report (80 kN at most on a leg, 90 mm, the 90 kN second stage
+# idle) bounds the first stage's stroke: the 57.7 kJ of touchdown plus M g times the descent must
+# go into the first stage (50 kN x s1 on each of four legs) and the soil (at most 4 x 80 kN x 90 mm
+# = 28.8 kJ), so s1 >= ~0.16-0.18 m, against the 0.1 m that physics.md assumes (100 + 100 mm).
+# These rows take the test's statement literally: the whole 0.2 m capacity is the first stage
+# (--stage1-stroke 0.2; the second stage then has no stroke: a hard stop at 0.2 m). They are a
+# reading of the test's report, not a fit to its numbers. PREDICTIONS written before any run:
+geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.25 ""
+# T1 (~15 s) S2 (Table 1 bonded soil, primary reading, Eq. 6 bed; 128.3 kN, 143.4 mm with the
+# second stage crushing) with the 0.2 m first stage. PREDICTION: peak leg force 75-95 kN (best 85:
+# while the first stage crushed, the pads carried 46-80 kN on the 0.8 m bed, about +10 % on this
+# bed), pad penetration 100-140 mm (best 120: the pads are pushed only to the first stage's level),
+# strokes 130-190 mm, no hard stop, the bonded bed still throws the lander back.
+run s7_r45_eq6_s200            primary 0.045 1 0.05  1e-5 --stage1-stroke 0.2
+# T2 (~25 s) T1's step check. PREDICTION: within 3 % in penetration, 7 % in force (the bonded rows).
+run s7_r45_eq6_s200_dt025      primary 0.045 1 0.025 1e-5 --stage1-stroke 0.2
+# T3 (~15 s) T1 on the second deposition. PREDICTION: within 5 % / 8 % (S6 against S2).
+run s7_r45_eq6_s200_seed2      primary 0.045 2 0.05  1e-5 --stage1-stroke 0.2
+# T4 (~17 s) T1 at the flexible level. PREDICTION: within 3 % of T1 (S3 against S2: -0.2 / +0.8 %).
+run s7_r45_eq6_s200_flexible   primary 0.045 1 0.05  1e-5 --stage1-stroke 0.2 --fidelity flexible --threads "$THREADS"
+# T5 (~10 s) T1 at R = 60 mm. PREDICTION: force +0-20 %, penetration -15-0 % (the 0.8 m bonded pair).
+run s7_r60_eq6_s200            primary 0.060 1 0.05  1e-5 --stage1-stroke 0.2
+geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.4 ""
+# T6 (~15 s) the calibrated cohesive soil (docs/verification/soil_calibration.md 10.7: mu_r 0.5
+# elastic-plastic, bonds 110 / 27.5 kPa; 65.5 kN, 367 mm on the 0.8 m CPU bed) on the Eq. 6 bed,
+# the default 0.1 m first stage (its buffers stroke 11-57 mm, so s1 does not matter). PREDICTION:
+# 60-68 kN, 330-380 mm (the unbonded soil moved -4 % / -5 % from the 0.8 m CPU bed to this one).
+run s7_r45_eq6_mu05_b110       calibrated_bonded 0.045 1 0.05 1e-5 --rigid-walls --rolling-friction 0.5 \
+  --rolling-model elastic_plastic --tensile-strength 110e3 --shear-strength 27.5e3 --gap-tolerance 0.02
 geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.4 ""
 # C0 (~15 s) the calibrated soil on the Eq. 6 bed (s4_r45_eq6's set-up: R = 45 mm, seed 1, levelled,
 # 0.05 of Rayleigh, buffered, struts on), 0.4 s (0.25 s when first written; lengthened after the tiny-bed
