@@ -47,6 +47,8 @@ int main(int argc, char** argv) {
   app.add_option("--count", spec.particle_count, "spheres in the sample");
   app.add_option("--friction", spec.soil.friction, "sphere-sphere sliding friction (paper: 0.44)");
   app.add_option("--restitution", spec.soil.restitution, "restitution (paper: 0.35)");
+  app.add_option("--youngs-modulus", spec.soil.youngs_modulus,
+                 "sphere Young's modulus, Pa (paper: 48.8e6; a stiffer soil moves the overlap guard)");
   app.add_option("--rolling", rollings, "sphere-sphere rolling friction values (paper: 0)");
   std::string rolling_model = "constant_torque";
   app.add_option("--rolling-model", rolling_model,
