@@ -371,9 +371,11 @@ int command_run_landing(const RunOptions& options, const io::SceneFile& scene) {
       // Due at the first step at or past each multiple of the interval (every multiple when the
       // loop advances one DEM step at a time).
       if ((force || step >= next_frame) && last_frame != step) {
-        // The particles, the soil's bonds (if any) and the lander's meshes at this instant.
+        // The particles, the soil's bonds and clumps (if any) and the lander's meshes at this
+        // instant.
         writer.write_frame(soil.time(), soil.step_count(), soil.read_particles(), soil.read_bonds(),
-                           io::coupled_frame_meshes(landing->simulation(), landing->lander().meshes));
+                           io::coupled_frame_meshes(landing->simulation(), landing->lander().meshes),
+                           io::clumps_now(soil, scene.scene.clumps));
         last_frame = step;
         next_frame = (step / frame_every + 1) * frame_every;
       }
