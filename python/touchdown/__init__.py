@@ -11,7 +11,7 @@ Command line: ``python -m touchdown.plot RUN.h5 -o DIR`` writes PNGs of the time
 The file layout is documented in docs/scene-format.md ("Output files").
 """
 
-from .reader import Bonds, Frame, Mesh, Run, RunFileError, read_frame, read_history, read_metadata
+from .reader import Bonds, Clumps, Frame, Mesh, Run, RunFileError, read_frame, read_history, read_metadata
 
-__all__ = ["Bonds", "Frame", "Mesh", "Run", "RunFileError", "read_frame", "read_history", "read_metadata"]
+__all__ = ["Bonds", "Clumps", "Frame", "Mesh", "Run", "RunFileError", "read_frame", "read_history", "read_metadata"]
 __version__ = "0.1.0"

@@ -80,6 +80,41 @@ class Mesh:
 
 
 @dataclass
+class Clumps:
+    """The rigid clumps of one frame (docs/scene-format.md, "Clumps in frames"). Per template:
+    `template_names` and its members (`template_members[t]`: offsets (K, 3) and radii (K,), in the
+    template frame before `scale`); per clump (C): its record (template, first particle, scale,
+    the template origin's position, orientation (C, 4) as w x y z, velocity, angular velocity)
+    and, when the file has them, the integrator's exact state (centre of mass, body orientation,
+    centre velocity, angular momentum; None otherwise); per particle `member_clump` (-1 free)."""
+
+    integration_columns: int
+    template_names: List[str]
+    template_members: List[tuple]  # [(offsets (K, 3), radii (K,))] per template
+    template: np.ndarray
+    first_particle: np.ndarray
+    scale: np.ndarray
+    position: np.ndarray
+    orientation: np.ndarray
+    velocity: np.ndarray
+    angular_velocity: np.ndarray
+    member_clump: np.ndarray
+    centre_of_mass: Optional[np.ndarray] = None
+    body_orientation: Optional[np.ndarray] = None
+    centre_velocity: Optional[np.ndarray] = None
+    angular_momentum: Optional[np.ndarray] = None
+
+    @property
+    def count(self) -> int:
+        return int(self.template.shape[0])
+
+    def members(self, clump: int) -> np.ndarray:
+        """Particle indices of clump `clump`'s members."""
+        k = len(self.template_members[int(self.template[clump])][1])
+        return np.arange(int(self.first_particle[clump]), int(self.first_particle[clump]) + k)
+
+
+@dataclass
 class Frame:
     """One particle frame. Arrays are indexed by particle; vectors are (N, 3), SI units."""
 
@@ -96,6 +131,7 @@ class Frame:
     torque: Optional[np.ndarray] = None
     bonds: Optional[Bonds] = None  # None for a run without bonds
     meshes: List[Mesh] = field(default_factory=list)  # empty for a frame without meshes
+    clumps: Optional[Clumps] = None  # None for a frame without clumps (and every older file)
 
     def mesh(self, name: str) -> Mesh:
         for m in self.meshes:
@@ -212,6 +248,8 @@ class Run:
             torque=optional("torque"),
             bonds=_read_bonds(g["bonds"], self.path, wanted) if "bonds" in g else None,
             meshes=_read_meshes(g["meshes"], self.path, wanted) if "meshes" in g else [],
+            clumps=_read_clumps(g["clumps"], self.path, wanted, int(g["radius"].shape[0]))
+            if "clumps" in g else None,
         )
 
     def meshes(self, index: int = -1) -> List[Mesh]:
@@ -247,6 +285,52 @@ class Run:
                 if {stem + "_y", stem + "_z"} <= set(self.history_columns):
                     names.append(stem)
         return names
+
+
+def _read_clumps(g, path: Path, frame: int, particles: int) -> Clumps:
+    where = f"{path}: frame {frame}: clumps"
+    layout = int(g.attrs["layout_version"])
+    if layout != 1:
+        raise RunFileError(f"{where}: layout version {layout}; this reader reads 1")
+    count = int(g.attrs["count"])
+    templates = int(g.attrs["template_count"])
+
+    def rows(name: str, expected: int, width: int = 0) -> np.ndarray:
+        if name not in g:
+            raise RunFileError(f"{where}/{name} is missing")
+        value = g[name][()]
+        if value.shape[0] != expected or (width and (value.ndim != 2 or value.shape[1] != width)):
+            raise RunFileError(f"{where}/{name} has shape {value.shape}, expected {expected} rows"
+                               + (f" of {width}" if width else ""))
+        return value
+
+    names = [_text(s) for s in rows("template_names", templates)]
+    counts = rows("template_member_count", templates)
+    total = int(np.sum(counts))
+    offsets = rows("template_member_offset", total, 3)
+    radii = rows("template_member_radius", total)
+    members, at = [], 0
+    for k in counts:
+        members.append((offsets[at:at + int(k)], radii[at:at + int(k)]))
+        at += int(k)
+    states = int(g.attrs["has_body_states"]) != 0
+    return Clumps(
+        integration_columns=int(g.attrs["integration_columns"]),
+        template_names=names,
+        template_members=members,
+        template=rows("template", count),
+        first_particle=rows("first_particle", count),
+        scale=rows("scale", count),
+        position=rows("position", count, 3),
+        orientation=rows("orientation", count, 4),
+        velocity=rows("velocity", count, 3),
+        angular_velocity=rows("angular_velocity", count, 3),
+        member_clump=rows("member_clump", particles),
+        centre_of_mass=rows("centre_of_mass", count, 3) if states else None,
+        body_orientation=rows("body_orientation", count, 4) if states else None,
+        centre_velocity=rows("centre_velocity", count, 3) if states else None,
+        angular_momentum=rows("angular_momentum", count, 3) if states else None,
+    )
 
 
 def _read_bonds(g, path: Path, frame: int) -> Bonds:
