@@ -436,7 +436,8 @@ void RunWriter::write_frame(double time, std::int64_t step, const ParticleSnapsh
         fmt::format("cannot write {} to {}: {}", name, paths_.hdf5.string(), hdf5_message(e)));
   }
   impl_->xdmf_frames.push_back(
-      {name, time, p.size(), impl_->fields, !bonds.empty(), intact_bonds, std::move(xdmf_meshes)});
+      {name, time, p.size(), impl_->fields, !bonds.empty(), intact_bonds, std::move(xdmf_meshes),
+       !clumps.bodies.empty()});
   detail::write_xdmf(paths_.xdmf, paths_.hdf5.filename().string(), impl_->xdmf_frames);
 }
 

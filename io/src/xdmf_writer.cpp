@@ -140,6 +140,15 @@ void write_xdmf(const std::filesystem::path& path, const std::string& hdf5_name,
       }
       if (f.fields.force) write_attribute(out, hdf5_name, f, "force", true, "Float", 8);
       if (f.fields.torque) write_attribute(out, hdf5_name, f, "torque", true, "Float", 8);
+      if (f.has_clumps) {
+        // Colour the members by their clump in ParaView (-1: free spheres).
+        out << "        <Attribute Name=\"clump\" AttributeType=\"Scalar\" Center=\"Node\">\n";
+        out << fmt::format(
+            "          <DataItem Dimensions=\"{}\" NumberType=\"Int\" Precision=\"4\" "
+            "Format=\"HDF\">{}:/frames/{}/clumps/member_clump</DataItem>\n",
+            n, hdf5_name, f.group);
+        out << "        </Attribute>\n";
+      }
       out << "      </Grid>\n";
     }
     out << "    </Grid>\n";

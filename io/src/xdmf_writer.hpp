@@ -5,7 +5,8 @@
 // line, the frame's particle positions as the points), with the bond magnitudes as cell data.
 // Frames with meshes (a landing's lander) add one temporal collection per mesh name,
 // "mesh_NAME": a Triangle (or Polyline, for beams) grid per frame on the mesh's own vertices, with
-// cell data mesh_id, body and, where the mesh carries stress, von_mises.
+// cell data mesh_id, body and, where the mesh carries stress, von_mises. Frames with clumps give
+// the particles point data `clump` (each member's clump, -1 for a free sphere).
 
 #include <cstddef>
 #include <filesystem>
@@ -33,6 +34,7 @@ struct XdmfFrame {
   bool has_bonds = false;       ///< the frame has a bonds group
   std::size_t bond_count = 0;   ///< intact bonds in it
   std::vector<XdmfMesh> meshes;  ///< the frame's meshes (empty without)
+  bool has_clumps = false;  ///< the frame has a clumps group: point data `clump` (member_clump)
 };
 
 /// Writes the whole sidecar to a temporary file and renames it over `path`, so the sidecar on

@@ -19,6 +19,8 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -211,6 +213,20 @@ TEST(ClumpRestart, RestartedClumpRunContinuesBitwise) {
   EXPECT_EQ(last.member_clump[1], 0);
   EXPECT_EQ(last.member_clump.back(), 5);
 
+  {
+    // The sidecar gives every frame's particles point data `clump` (ParaView colours members by
+    // their clump): three frames (0, N/2, N).
+    std::ifstream xdmf(run_paths(folder, "first").xdmf);
+    const std::string text((std::istreambuf_iterator<char>(xdmf)), std::istreambuf_iterator<char>());
+    std::size_t count = 0;
+    for (std::size_t at = text.find("/clumps/member_clump"); at != std::string::npos;
+         at = text.find("/clumps/member_clump", at + 1)) {
+      ++count;
+    }
+    EXPECT_EQ(count, 3u);
+    EXPECT_NE(text.find("<Attribute Name=\"clump\""), std::string::npos);
+  }
+
   const SceneFile second = load_scene_text(
       restart_scene(file, "", "", dt, static_cast<double>(kStepsAfter) * dt), folder / "b.yaml");
   ASSERT_EQ(second.scene.clumps.bodies.size(), 6u);
@@ -349,6 +365,11 @@ TEST(ClumpRestart, AFrameWithoutClumpsStillReads) {
   }
   const RunFrame f = read_run_frame(folder / "old.h5", -1);
   EXPECT_FALSE(f.has_clumps);
+  {
+    std::ifstream xdmf(folder / "old.xdmf");
+    const std::string text((std::istreambuf_iterator<char>(xdmf)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(text.find("clump"), std::string::npos);  // nothing about clumps in the sidecar
+  }
   EXPECT_TRUE(f.member_clump.empty());
   const std::string base = fmt::format("{}time: {{step: 1.0e-6, end: 1.0e-5}}\n", kMaterials);
   const SceneFile plain = load_scene_text(
