@@ -84,3 +84,31 @@ def test_a_clumps_group_with_missing_rows_is_a_clear_error(clump_run, tmp_path):
         g["member_clump"] = np.zeros(2, dtype=np.int32)
     with Run(broken) as run, pytest.raises(RunFileError, match="clumps/member_clump has shape"):
         run.frame(0)
+
+
+PARAVIEW_SCRIPT = """
+import sys
+from paraview.simple import OpenDataFile, servermanager
+reader = OpenDataFile(sys.argv[1])
+reader.UpdatePipelineInformation()
+times = list(reader.TimestepValues)
+reader.UpdatePipeline(times[-1])
+data = servermanager.Fetch(reader)
+while data.IsA("vtkDataObjectTree"):
+    data = data.GetBlock(0) if hasattr(data, "GetBlock") else data.GetPiece(0)
+clump = data.GetPointData().GetArray("clump")
+print(len(times), data.GetNumberOfPoints(),
+      ",".join(str(int(clump.GetValue(i))) for i in range(clump.GetNumberOfTuples())))
+"""
+
+
+def test_paraview_colours_members_by_clump(clump_run, tmp_path, pvpython):
+    script = tmp_path / "open_clumps.py"
+    script.write_text(PARAVIEW_SCRIPT)
+    xdmf = clump_run.with_suffix(".xdmf")
+    result = subprocess.run([pvpython, str(script), str(xdmf.resolve())],
+                            capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    times, points, clumps = result.stdout.strip().splitlines()[-1].split()
+    assert (times, points) == ("3", "6")
+    assert clumps == "-1,0,0,0,1,1"
