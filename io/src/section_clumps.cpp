@@ -41,10 +41,18 @@ void parse_clumps(const std::optional<Value>& section, SceneBuilder& builder) {
   for (std::size_t t = 0; t < scene.clumps.templates.size(); ++t) {
     template_index[scene.clumps.templates[t].name] = static_cast<int>(t);  // restored (from_run)
   }
-  const Value templates = m.required("templates");
+  // With clumps restored by from_run the templates may all come from the run file.
+  const bool restored_templates = !builder.clump_template_file.empty();
+  const std::optional<Value> templates_value =
+      restored_templates ? m.optional("templates") : std::optional<Value>(m.required("templates"));
+  const Value templates = templates_value ? *templates_value : *section;
+  if (!restored_templates && (templates.is_null() || templates.node().size() == 0)) {
+    templates.fail("define at least one template");
+  }
   MapReader names(templates);
-  if (templates.is_null() || templates.node().size() == 0) templates.fail("define at least one template");
-  for (auto it = templates.node().begin(); it != templates.node().end(); ++it) {
+  for (auto it = templates.node().begin(); templates_value && !templates.is_null() &&
+                                           it != templates.node().end();
+       ++it) {
     const std::string name = it->first.Scalar();
     names.has(name);
     const Value value = templates.child(it->second, name, it->first.Mark());
@@ -70,7 +78,7 @@ void parse_clumps(const std::optional<Value>& section, SceneBuilder& builder) {
     template_index[name] = static_cast<int>(scene.clumps.templates.size());
     scene.clumps.templates.push_back(shape);
   }
-  names.finish();
+  if (templates_value) names.finish();
   // Restored clumps (from_run) need no new bodies: the section may only name their templates
   // (which are then checked) and set integration_columns.
   const std::size_t restored_bodies = scene.clumps.bodies.size();

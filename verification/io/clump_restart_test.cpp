@@ -427,6 +427,21 @@ TEST(ClumpRestart, ClumpDataThatDisagreeWithTheSceneAreRefusedNamingFileAndField
     EXPECT_EQ(ok.scene.clumps.bodies.size(), 6u);
     EXPECT_EQ(ok.scene.clumps.templates.size(), 2u);
   }
+  // ... and a section that adds a body of a restored template (no body state: derived) after
+  // the restored ones: seven clumps, the new one's members after the frame's particles.
+  {
+    const SceneFile more = load_scene_text(
+        restart_scene(file, "",
+                      "clumps:\n  templates: {}\n  bodies:\n    - {template: dimer, material: grain, "
+                      "scale: 0.003, position: [0, 0, 0.08]}\n",
+                      dt, end),
+        folder / "r2b.yaml");
+    ASSERT_EQ(more.scene.clumps.bodies.size(), 7u);
+    EXPECT_FALSE(more.scene.clumps.bodies[6].body_state.has_value());
+    EXPECT_EQ(more.scene.clumps.bodies[6].first_particle, 16);
+    EXPECT_EQ(more.scene.particles.size(), 18u);
+    EXPECT_NO_THROW(make_backend(BackendKind::cpu, more.scene, one_thread()));
+  }
   // Another integration grid than the run's.
   {
     const std::string e = refusal(
