@@ -309,7 +309,7 @@ time: {{step: {:.17g}, end: {:.17g}}}
 }
 
 TEST(ClumpRestart, AClumpBedFileComesBackAsClumps) {
-  // A bed saved by touchdown_make_bed's save_bed (records at rest, no body states: a bed is
+  // A clump bed saved by regolith::save_bed, the bed files' writer (records at rest, no body states: a bed is
   // loaded at rest and its pose need not be bitwise) is given back as clumps by from_run.
   const fs::path folder = fresh_folder("bedfile");
   const double dt = probe_step(folder);
