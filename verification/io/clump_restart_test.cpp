@@ -309,8 +309,9 @@ time: {{step: {:.17g}, end: {:.17g}}}
 }
 
 TEST(ClumpRestart, AClumpBedFileComesBackAsClumps) {
-  // A clump bed saved by regolith::save_bed, the bed files' writer (records at rest, no body states: a bed is
-  // loaded at rest and its pose need not be bitwise) is given back as clumps by from_run.
+  // A clump bed saved by regolith::save_bed, the bed files' writer (records at rest, no body
+  // states: a bed is loaded at rest and its pose need not be bitwise), is given back as clumps by
+  // from_run.
   const fs::path folder = fresh_folder("bedfile");
   const double dt = probe_step(folder);
   const SceneFile first = load_scene_text(first_scene(dt, 300.0 * dt), folder / "a.yaml");
