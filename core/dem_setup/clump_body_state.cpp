@@ -1,8 +1,8 @@
 #include "touchdown/dem_setup/clump_body_state.hpp"
 
-#include <cmath>
-
 #include <fmt/core.h>
+
+#include <cmath>
 
 #include "touchdown/clump_pose.hpp"
 #include "touchdown/errors.hpp"
@@ -18,10 +18,11 @@ void check_close(const std::string& field, Vec3 given, Vec3 derived, double tole
                  const char* what) {
   const double off = norm(given - derived);
   if (!(off <= tolerance)) {
-    throw InvalidSceneError(fmt::format(
-        "{} = {} disagrees with the clump's {} {} (off by {:.3g}, tolerance {:.3g}): the state does "
-        "not belong to this pose and motion",
-        field, text(given), what, text(derived), off, tolerance));
+    throw InvalidSceneError(
+        fmt::format("{} = {} disagrees with the clump's {} {} (off by {:.3g}, tolerance {:.3g}): "
+                    "the state does "
+                    "not belong to this pose and motion",
+                    field, text(given), what, text(derived), off, tolerance));
   }
 }
 
@@ -34,7 +35,8 @@ ClumpBodyState take_clump_body_state(const ClumpBodyState& derived, const Clump&
   const ClumpBodyState& given = *clump.body_state;
   const std::string base = key + ".body_state.";
   const auto require_finite = [&](const char* field, Vec3 v) {
-    if (!finite(v)) throw InvalidSceneError(fmt::format("{}{} = {} must be finite", base, field, text(v)));
+    if (!finite(v))
+      throw InvalidSceneError(fmt::format("{}{} = {} must be finite", base, field, text(v)));
   };
   require_finite("centre_of_mass", given.centre_of_mass);
   require_finite("centre_velocity", given.centre_velocity);
@@ -44,19 +46,22 @@ ClumpBodyState take_clump_body_state(const ClumpBodyState& derived, const Clump&
   // A normalised quaternion is unit to a few ulps; the state is taken as it is (no normalising,
   // which would round), so it must be unit already.
   if (!std::isfinite(q_norm) || !(std::fabs(q_norm - 1.0) <= 1e-12)) {
-    throw InvalidSceneError(fmt::format("{}body_orientation = ({}, {}, {}, {}) must be a unit "
-                                        "quaternion (norm {})",
-                                        base, q.w, q.x, q.y, q.z, q_norm));
+    throw InvalidSceneError(
+        fmt::format("{}body_orientation = ({}, {}, {}, {}) must be a unit "
+                    "quaternion (norm {})",
+                    base, q.w, q.x, q.y, q.z, q_norm));
   }
   // The pose: the centre within 1e-9 of the clump's size (plus the rounding of a far position),
   // the frame within 1e-9 rad (q and -q are the same rotation).
   check_close(base + "centre_of_mass", given.centre_of_mass, derived.centre_of_mass,
-              1e-9 * length_scale + 1e-12 * norm(derived.centre_of_mass), "centre of mass from the pose");
+              1e-9 * length_scale + 1e-12 * norm(derived.centre_of_mass),
+              "centre of mass from the pose");
   const mbd::Quaternion& d = derived.body_orientation;
   const double dot = q.w * d.w + q.x * d.x + q.y * d.y + q.z * d.z;
   const double sign = dot < 0.0 ? -1.0 : 1.0;
-  const double off = std::sqrt((q.w - sign * d.w) * (q.w - sign * d.w) + (q.x - sign * d.x) * (q.x - sign * d.x) +
-                               (q.y - sign * d.y) * (q.y - sign * d.y) + (q.z - sign * d.z) * (q.z - sign * d.z));
+  const double off =
+      std::sqrt((q.w - sign * d.w) * (q.w - sign * d.w) + (q.x - sign * d.x) * (q.x - sign * d.x) +
+                (q.y - sign * d.y) * (q.y - sign * d.y) + (q.z - sign * d.z) * (q.z - sign * d.z));
   if (!(off <= 1e-9)) {
     throw InvalidSceneError(fmt::format(
         "{}body_orientation = ({}, {}, {}, {}) disagrees with the clump's principal frame from the "
@@ -66,7 +71,8 @@ ClumpBodyState take_clump_body_state(const ClumpBodyState& derived, const Clump&
   // The motion: the record's velocity and spin at the same relative rounding.
   const double spin = norm(clump.angular_velocity);
   check_close(base + "centre_velocity", given.centre_velocity, derived.centre_velocity,
-              1e-9 * (norm(clump.velocity) + spin * length_scale) + 1e-12, "centre velocity from the motion");
+              1e-9 * (norm(clump.velocity) + spin * length_scale) + 1e-12,
+              "centre velocity from the motion");
   check_close(base + "angular_momentum", given.angular_momentum, derived.angular_momentum,
               1e-9 * norm(derived.angular_momentum) + 1e-12 * largest_moment,
               "angular momentum from the spin");

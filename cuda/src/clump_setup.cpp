@@ -103,10 +103,11 @@ std::vector<ClumpBodyState> clump_body_states(const std::vector<DeviceClumpBody>
   std::vector<ClumpBodyState> out;
   out.reserve(now.size());
   for (const DeviceClumpBody& body : now) {
-    out.push_back({body.position,
-                   {body.orientation[0], body.orientation[1], body.orientation[2], body.orientation[3]},
-                   body.velocity,
-                   body.angular_momentum});
+    out.push_back(
+        {body.position,
+         {body.orientation[0], body.orientation[1], body.orientation[2], body.orientation[3]},
+         body.velocity,
+         body.angular_momentum});
   }
   return out;
 }

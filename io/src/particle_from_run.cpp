@@ -13,15 +13,16 @@ namespace {
 /// one parsed from the same text are the same doubles); else the first field that differs.
 std::string template_difference(const ClumpTemplate& a, const ClumpTemplate& b) {
   if (a.member_radii.size() != b.member_radii.size()) {
-    return fmt::format("template_member_count ({} in the file, {} in the scene)", a.member_radii.size(),
-                       b.member_radii.size());
+    return fmt::format("template_member_count ({} in the file, {} in the scene)",
+                       a.member_radii.size(), b.member_radii.size());
   }
   for (std::size_t k = 0; k < a.member_radii.size(); ++k) {
     const Vec3 x = a.member_offsets[k], y = b.member_offsets[k];
     if (!(x.x == y.x && x.y == y.y && x.z == y.z)) {
-      return fmt::format("template_member_offset of member {} (({}, {}, {}) in the file, ({}, {}, "
-                         "{}) in the scene)",
-                         k, x.x, x.y, x.z, y.x, y.y, y.z);
+      return fmt::format(
+          "template_member_offset of member {} (({}, {}, {}) in the file, ({}, {}, "
+          "{}) in the scene)",
+          k, x.x, x.y, x.z, y.x, y.y, y.z);
     }
     if (!(a.member_radii[k] == b.member_radii[k])) {
       return fmt::format("template_member_radius of member {} ({} in the file, {} in the scene)", k,
@@ -61,9 +62,10 @@ void restore_clumps(const RunFrame& loaded, const std::filesystem::path& file, s
   // The union's mass properties depend on the integration grid: a restart that must continue as
   // the run did needs the run's grid.
   if (!set.templates.empty() && set.integration_columns != loaded.clumps.integration_columns) {
-    where.fail(fmt::format("{}: clumps/integration_columns = {} disagrees with this scene's {} "
-                           "(clumps.integration_columns)",
-                           file.string(), loaded.clumps.integration_columns, set.integration_columns));
+    where.fail(
+        fmt::format("{}: clumps/integration_columns = {} disagrees with this scene's {} "
+                    "(clumps.integration_columns)",
+                    file.string(), loaded.clumps.integration_columns, set.integration_columns));
   }
   set.integration_columns = loaded.clumps.integration_columns;
   if (builder.clumps_from_file.empty()) builder.clumps_from_file = file.string();
@@ -88,7 +90,8 @@ void restore_clumps(const RunFrame& loaded, const std::filesystem::path& file, s
     }
     set.bodies.push_back(c);
   }
-  const bool exact = !loaded.clumps.bodies.empty() && loaded.clumps.bodies[0].body_state.has_value();
+  const bool exact =
+      !loaded.clumps.bodies.empty() && loaded.clumps.bodies[0].body_state.has_value();
   builder.out.notes.push_back(fmt::format(
       "{}: {} clumps of {} templates from {} ({})", where.path(), loaded.clumps.bodies.size(),
       loaded.clumps.templates.size(), file.string(),
@@ -143,16 +146,17 @@ void load_particles_from_run(const Value& entry, SceneBuilder& builder) {
   // loose spheres; `clumps: true` on a frame without them is an error.
   const bool with_clumps = clumps_value ? clumps_value->as_bool() : loaded.has_clumps;
   if (with_clumps && !loaded.has_clumps) {
-    clumps_value->fail(fmt::format("frame {} of {} has no clumps (the run had none, or it was "
-                                   "written before run files kept them)",
-                                   loaded.index, file.string()));
+    clumps_value->fail(
+        fmt::format("frame {} of {} has no clumps (the run had none, or it was "
+                    "written before run files kept them)",
+                    loaded.index, file.string()));
   }
   if (with_clumps) {
     restore_clumps(loaded, file, first, shift, keep_velocities, file_value, builder);
   } else if (loaded.has_clumps) {
-    builder.out.notes.push_back(fmt::format(
-        "{}: clumps: false: the {} clumps' members are loose spheres", entry.path(),
-        loaded.clumps.bodies.size()));
+    builder.out.notes.push_back(
+        fmt::format("{}: clumps: false: the {} clumps' members are loose spheres", entry.path(),
+                    loaded.clumps.bodies.size()));
   }
   if (!with_bonds) return;
   if (!loaded.has_bonds) {

@@ -68,12 +68,14 @@ std::vector<Vec3> read_vec3(const H5::Group& g, const std::string& name, std::si
 /// An (M x width) dataset of `type` with the expected M.
 template <class T>
 std::vector<T> read_rows(const H5::Group& g, const std::string& name, std::size_t count,
-                         hsize_t width, const H5::PredType& type, const std::string& group = "bonds") {
+                         hsize_t width, const H5::PredType& type,
+                         const std::string& group = "bonds") {
   if (!g.nameExists(name)) throw OutputError(fmt::format("dataset {}/{} is missing", group, name));
   H5::DataSet d = g.openDataSet(name);
   const int rank = d.getSpace().getSimpleExtentNdims();
   hsize_t dims[2] = {0, 1};
-  if (rank != (width == 1 ? 1 : 2)) throw OutputError(fmt::format("dataset {}/{} has rank {}", group, name, rank));
+  if (rank != (width == 1 ? 1 : 2))
+    throw OutputError(fmt::format("dataset {}/{} has rank {}", group, name, rank));
   d.getSpace().getSimpleExtentDims(dims);
   if (dims[0] != count || (width > 1 && dims[1] != width)) {
     throw OutputError(fmt::format("dataset {}/{} has {} x {} values, expected {} x {}", group, name,
@@ -190,9 +192,11 @@ std::vector<Vec3> read_clump_vec3(const H5::Group& g, const std::string& name, s
 
 std::vector<mbd::Quaternion> read_quaternions(const H5::Group& g, const std::string& name,
                                               std::size_t count) {
-  const std::vector<double> v = read_rows<double>(g, name, count, 4, H5::PredType::NATIVE_DOUBLE, "clumps");
+  const std::vector<double> v =
+      read_rows<double>(g, name, count, 4, H5::PredType::NATIVE_DOUBLE, "clumps");
   std::vector<mbd::Quaternion> out(count);
-  for (std::size_t c = 0; c < count; ++c) out[c] = {v[4 * c], v[4 * c + 1], v[4 * c + 2], v[4 * c + 3]};
+  for (std::size_t c = 0; c < count; ++c)
+    out[c] = {v[4 * c], v[4 * c + 1], v[4 * c + 2], v[4 * c + 3]};
   return out;
 }
 
@@ -218,7 +222,8 @@ void read_clumps(const H5::Group& frame, RunFrame& out) {
   const std::vector<std::int64_t> member_counts =
       read_rows<std::int64_t>(g, "template_member_count", templates, 1, i64, "clumps");
   if (names.size() != templates) {
-    throw OutputError(fmt::format("clumps/template_names has {} names for {} templates", names.size(), templates));
+    throw OutputError(fmt::format("clumps/template_names has {} names for {} templates",
+                                  names.size(), templates));
   }
   std::size_t members_total = 0;
   for (std::size_t t = 0; t < templates; ++t) {
@@ -228,8 +233,10 @@ void read_clumps(const H5::Group& frame, RunFrame& out) {
     }
     members_total += static_cast<std::size_t>(member_counts[t]);
   }
-  const std::vector<double> offsets = read_rows<double>(g, "template_member_offset", members_total, 3, d, "clumps");
-  const std::vector<double> radii = read_rows<double>(g, "template_member_radius", members_total, 1, d, "clumps");
+  const std::vector<double> offsets =
+      read_rows<double>(g, "template_member_offset", members_total, 3, d, "clumps");
+  const std::vector<double> radii =
+      read_rows<double>(g, "template_member_radius", members_total, 1, d, "clumps");
   std::size_t at = 0;
   for (std::size_t t = 0; t < templates; ++t) {
     ClumpTemplate shape;
@@ -242,14 +249,16 @@ void read_clumps(const H5::Group& frame, RunFrame& out) {
   }
   const std::vector<std::int32_t> template_index =
       read_rows<std::int32_t>(g, "template", count, 1, H5::PredType::NATIVE_INT32, "clumps");
-  const std::vector<std::int64_t> first = read_rows<std::int64_t>(g, "first_particle", count, 1, i64, "clumps");
+  const std::vector<std::int64_t> first =
+      read_rows<std::int64_t>(g, "first_particle", count, 1, i64, "clumps");
   const std::vector<double> scale = read_rows<double>(g, "scale", count, 1, d, "clumps");
   const std::vector<Vec3> position = read_clump_vec3(g, "position", count);
   const std::vector<mbd::Quaternion> orientation = read_quaternions(g, "orientation", count);
   const std::vector<Vec3> velocity = read_clump_vec3(g, "velocity", count);
   const std::vector<Vec3> angular_velocity = read_clump_vec3(g, "angular_velocity", count);
   const std::size_t n = out.particles.size();
-  out.member_clump = read_rows<std::int32_t>(g, "member_clump", n, 1, H5::PredType::NATIVE_INT32, "clumps");
+  out.member_clump =
+      read_rows<std::int32_t>(g, "member_clump", n, 1, H5::PredType::NATIVE_INT32, "clumps");
   std::vector<std::int32_t> expected(n, -1);
   const ParticleArrays& p = out.particles;
   for (std::size_t c = 0; c < count; ++c) {
@@ -260,27 +269,31 @@ void read_clumps(const H5::Group& frame, RunFrame& out) {
     const ClumpTemplate& shape = set.templates[static_cast<std::size_t>(template_index[c])];
     const std::size_t members = shape.member_radii.size();
     if (first[c] < 0 || static_cast<std::size_t>(first[c]) + members > n) {
-      throw OutputError(fmt::format("clumps/first_particle[{}] = {}: its {} members are not in the "
-                                    "frame's {} particles",
-                                    c, first[c], members, n));
+      throw OutputError(
+          fmt::format("clumps/first_particle[{}] = {}: its {} members are not in the "
+                      "frame's {} particles",
+                      c, first[c], members, n));
     }
     for (std::size_t k = 0; k < members; ++k) {
       const std::size_t i = static_cast<std::size_t>(first[c]) + k;
       if (expected[i] >= 0) {
-        throw OutputError(fmt::format("clumps/first_particle[{}]: particle {} is already a member "
-                                      "of clump {}",
-                                      c, i, expected[i]));
+        throw OutputError(
+            fmt::format("clumps/first_particle[{}]: particle {} is already a member "
+                        "of clump {}",
+                        c, i, expected[i]));
       }
       expected[i] = static_cast<std::int32_t>(c);
       const double r = scale[c] * shape.member_radii[k];
       if (!(std::fabs(p.radius[i] - r) <= 1e-12 * r)) {
-        throw OutputError(fmt::format("radius[{}] = {} is not clump {}'s scale * "
-                                      "template_member_radius ({} * {} = {}; template '{}')",
-                                      i, p.radius[i], c, scale[c], shape.member_radii[k], r, shape.name));
+        throw OutputError(
+            fmt::format("radius[{}] = {} is not clump {}'s scale * "
+                        "template_member_radius ({} * {} = {}; template '{}')",
+                        i, p.radius[i], c, scale[c], shape.member_radii[k], r, shape.name));
       }
       if (p.material[i] != p.material[static_cast<std::size_t>(first[c])]) {
         throw OutputError(fmt::format("material[{}] = {} differs from clump {}'s first member's {}",
-                                      i, p.material[i], c, p.material[static_cast<std::size_t>(first[c])]));
+                                      i, p.material[i], c,
+                                      p.material[static_cast<std::size_t>(first[c])]));
       }
     }
     Clump b;
@@ -295,20 +308,23 @@ void read_clumps(const H5::Group& frame, RunFrame& out) {
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (out.member_clump[i] != expected[i]) {
-      throw OutputError(fmt::format("clumps/member_clump[{}] = {} but the clumps' first_particle "
-                                    "and templates make particle {} {}",
-                                    i, out.member_clump[i], i,
-                                    expected[i] < 0 ? std::string("a free sphere")
-                                                    : fmt::format("a member of clump {}", expected[i])));
+      throw OutputError(
+          fmt::format("clumps/member_clump[{}] = {} but the clumps' first_particle "
+                      "and templates make particle {} {}",
+                      i, out.member_clump[i], i,
+                      expected[i] < 0 ? std::string("a free sphere")
+                                      : fmt::format("a member of clump {}", expected[i])));
     }
   }
   if (!states) return;
   const std::vector<Vec3> centre = read_clump_vec3(g, "centre_of_mass", count);
-  const std::vector<mbd::Quaternion> body_orientation = read_quaternions(g, "body_orientation", count);
+  const std::vector<mbd::Quaternion> body_orientation =
+      read_quaternions(g, "body_orientation", count);
   const std::vector<Vec3> centre_velocity = read_clump_vec3(g, "centre_velocity", count);
   const std::vector<Vec3> momentum = read_clump_vec3(g, "angular_momentum", count);
   for (std::size_t c = 0; c < count; ++c) {
-    set.bodies[c].body_state = ClumpBodyState{centre[c], body_orientation[c], centre_velocity[c], momentum[c]};
+    set.bodies[c].body_state =
+        ClumpBodyState{centre[c], body_orientation[c], centre_velocity[c], momentum[c]};
   }
 }
 

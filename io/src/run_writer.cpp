@@ -100,7 +100,8 @@ void check_clumps(const ClumpSet& clumps, std::size_t particles) {
   std::size_t with_state = 0;
   for (std::size_t c = 0; c < clumps.bodies.size(); ++c) {
     const Clump& b = clumps.bodies[c];
-    if (b.template_index < 0 || static_cast<std::size_t>(b.template_index) >= clumps.templates.size()) {
+    if (b.template_index < 0 ||
+        static_cast<std::size_t>(b.template_index) >= clumps.templates.size()) {
       throw OutputError(fmt::format("clump {} has template {} of {}", c, b.template_index,
                                     clumps.templates.size()));
     }
@@ -141,7 +142,8 @@ void write_clumps(H5::Group& frame, const ClumpSet& clumps, std::size_t particle
     radii.insert(radii.end(), t.member_radii.begin(), t.member_radii.end());
   }
   detail::write_string_list(g, "template_names", names);
-  detail::write_vector_dataset(g, "template_member_count", member_counts, H5::PredType::NATIVE_INT64);
+  detail::write_vector_dataset(g, "template_member_count", member_counts,
+                               H5::PredType::NATIVE_INT64);
   detail::write_vec3_dataset(g, "template_member_offset", offsets);
   detail::write_vector_dataset(g, "template_member_radius", radii, H5::PredType::NATIVE_DOUBLE);
   std::vector<std::int32_t> template_index;
@@ -155,7 +157,8 @@ void write_clumps(H5::Group& frame, const ClumpSet& clumps, std::size_t particle
     first.push_back(b.first_particle);
     scale.push_back(b.scale);
     position.push_back(b.position);
-    orientation.insert(orientation.end(), {b.orientation.w, b.orientation.x, b.orientation.y, b.orientation.z});
+    orientation.insert(orientation.end(),
+                       {b.orientation.w, b.orientation.x, b.orientation.y, b.orientation.z});
     velocity.push_back(b.velocity);
     angular_velocity.push_back(b.angular_velocity);
     if (states) {
@@ -435,9 +438,8 @@ void RunWriter::write_frame(double time, std::int64_t step, const ParticleSnapsh
     throw OutputError(
         fmt::format("cannot write {} to {}: {}", name, paths_.hdf5.string(), hdf5_message(e)));
   }
-  impl_->xdmf_frames.push_back(
-      {name, time, p.size(), impl_->fields, !bonds.empty(), intact_bonds, std::move(xdmf_meshes),
-       !clumps.bodies.empty()});
+  impl_->xdmf_frames.push_back({name, time, p.size(), impl_->fields, !bonds.empty(), intact_bonds,
+                                std::move(xdmf_meshes), !clumps.bodies.empty()});
   detail::write_xdmf(paths_.xdmf, paths_.hdf5.filename().string(), impl_->xdmf_frames);
 }
 

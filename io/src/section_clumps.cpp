@@ -31,10 +31,11 @@ void parse_clumps(const std::optional<Value>& section, SceneBuilder& builder) {
   const int columns = static_cast<int>(
       m.number("integration_columns", scene.clumps.integration_columns, Bounds::closed(8.0, 1e5)));
   if (!builder.clumps_from_file.empty() && columns != scene.clumps.integration_columns) {
-    section->fail(fmt::format("integration_columns = {} disagrees with the clumps restored from {} "
-                              "(clumps/integration_columns = {}): the union's mass properties "
-                              "would differ from the run's",
-                              columns, builder.clumps_from_file, scene.clumps.integration_columns));
+    section->fail(
+        fmt::format("integration_columns = {} disagrees with the clumps restored from {} "
+                    "(clumps/integration_columns = {}): the union's mass properties "
+                    "would differ from the run's",
+                    columns, builder.clumps_from_file, scene.clumps.integration_columns));
   }
   scene.clumps.integration_columns = columns;
   std::map<std::string, int> template_index;
@@ -50,9 +51,8 @@ void parse_clumps(const std::optional<Value>& section, SceneBuilder& builder) {
     templates.fail("define at least one template");
   }
   MapReader names(templates);
-  for (auto it = templates.node().begin(); templates_value && !templates.is_null() &&
-                                           it != templates.node().end();
-       ++it) {
+  for (auto it = templates.node().begin();
+       templates_value && !templates.is_null() && it != templates.node().end(); ++it) {
     const std::string name = it->first.Scalar();
     names.has(name);
     const Value value = templates.child(it->second, name, it->first.Mark());

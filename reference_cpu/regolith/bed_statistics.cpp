@@ -1,17 +1,17 @@
 #include "touchdown/regolith/bed_statistics.hpp"
 
+#include <fmt/core.h>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
 
-#include <fmt/core.h>
-
 #include "near_pairs.hpp"
 #include "touchdown/clump_pose.hpp"
-#include "touchdown/reference_cpu/clump_mass_properties.hpp"
 #include "touchdown/errors.hpp"
+#include "touchdown/reference_cpu/clump_mass_properties.hpp"
 
 namespace touchdown::regolith {
 
@@ -79,7 +79,8 @@ double union_slice_volume(const std::vector<Vec3>& centres, const std::vector<do
   for (std::size_t k = 0; k < n; ++k) {
     for (std::size_t m = k + 1; m < n; ++m) {
       const double reach = radii[k] + radii[m];
-      if (squared_norm(centres[k] - centres[m]) < reach * reach) overlapping[k] = overlapping[m] = true;
+      if (squared_norm(centres[k] - centres[m]) < reach * reach)
+        overlapping[k] = overlapping[m] = true;
     }
   }
   const double inf = std::numeric_limits<double>::infinity();
@@ -147,12 +148,17 @@ BedStatistics measure_bed(const ParticleArrays& p, const std::vector<Material>& 
   for (std::size_t c = 0; c < clumps.bodies.size(); ++c) {
     const Clump& body = clumps.bodies[c];
     if (body.template_index < 0 || static_cast<std::size_t>(body.template_index) >= shapes.size()) {
-      throw InvalidSceneError(fmt::format("measure_bed: clumps.bodies[{}].template_index = {} names no template", c, body.template_index));
+      throw InvalidSceneError(
+          fmt::format("measure_bed: clumps.bodies[{}].template_index = {} names no template", c,
+                      body.template_index));
     }
     const ClumpMassProperties& mp = shapes[static_cast<std::size_t>(body.template_index)];
-    const std::size_t members = clumps.templates[static_cast<std::size_t>(body.template_index)].member_radii.size();
+    const std::size_t members =
+        clumps.templates[static_cast<std::size_t>(body.template_index)].member_radii.size();
     if (body.first_particle < 0 || static_cast<std::size_t>(body.first_particle) + members > n) {
-      throw InvalidSceneError(fmt::format("measure_bed: clumps.bodies[{}]: members {} + {} outside the bed's {} particles", c, body.first_particle, members, n));
+      throw InvalidSceneError(fmt::format(
+          "measure_bed: clumps.bodies[{}]: members {} + {} outside the bed's {} particles", c,
+          body.first_particle, members, n));
     }
     for (std::size_t k = 0; k < members; ++k) {
       clump_of[static_cast<std::size_t>(body.first_particle) + k] = static_cast<std::int32_t>(c);
@@ -164,7 +170,8 @@ BedStatistics measure_bed(const ParticleArrays& p, const std::vector<Material>& 
   const auto grain_of = [&](std::size_t i) { return clump_of.empty() ? -1 : clump_of[i]; };
   const auto first_member = [&](std::size_t i) {
     const std::int32_t c = grain_of(i);
-    return c < 0 || static_cast<std::size_t>(clumps.bodies[static_cast<std::size_t>(c)].first_particle) == i;
+    return c < 0 ||
+           static_cast<std::size_t>(clumps.bodies[static_cast<std::size_t>(c)].first_particle) == i;
   };
   double r_max = 0.0;
   double density_weighted = 0.0;
@@ -173,7 +180,8 @@ BedStatistics measure_bed(const ParticleArrays& p, const std::vector<Material>& 
     if (!first_member(i)) continue;  // a clump counts once, at its first member
     const std::int32_t c = grain_of(i);
     const double r = p.radius[i];
-    const double v = c < 0 ? (4.0 / 3.0) * M_PI * r * r * r : union_volume[static_cast<std::size_t>(c)];
+    const double v =
+        c < 0 ? (4.0 / 3.0) * M_PI * r * r * r : union_volume[static_cast<std::size_t>(c)];
     const double rho = materials.at(static_cast<std::size_t>(p.material[i])).density;
     s.solid_volume += v;
     s.mass += rho * v;
@@ -205,7 +213,8 @@ BedStatistics measure_bed(const ParticleArrays& p, const std::vector<Material>& 
       continue;
     }
     const Clump& body = clumps.bodies[static_cast<std::size_t>(c)];
-    const std::size_t members = clumps.templates[static_cast<std::size_t>(body.template_index)].member_radii.size();
+    const std::size_t members =
+        clumps.templates[static_cast<std::size_t>(body.template_index)].member_radii.size();
     double low = std::numeric_limits<double>::infinity(), high = -low;
     centres.clear();
     radii.clear();
@@ -221,7 +230,8 @@ BedStatistics measure_bed(const ParticleArrays& p, const std::vector<Material>& 
       core_solid += union_volume[static_cast<std::size_t>(c)];  // inside: the union, whole
       continue;
     }
-    core_solid += union_slice_volume(centres, radii, s.core_lower, s.core_upper, clumps.integration_columns);
+    core_solid +=
+        union_slice_volume(centres, radii, s.core_lower, s.core_upper, clumps.integration_columns);
   }
   const double solid_fraction = core_solid / (frame.lateral_area * (s.core_upper - s.core_lower));
   s.porosity = 1.0 - solid_fraction;
@@ -238,7 +248,8 @@ BedStatistics measure_bed(const ParticleArrays& p, const std::vector<Material>& 
     double z = p.position[i].z;
     if (c >= 0) {
       const Clump& body = clumps.bodies[static_cast<std::size_t>(c)];
-      const std::size_t members = clumps.templates[static_cast<std::size_t>(body.template_index)].member_radii.size();
+      const std::size_t members =
+          clumps.templates[static_cast<std::size_t>(body.template_index)].member_radii.size();
       for (std::size_t k = 1; k < members; ++k) grain_contacts += counts[i + k];
       z = centre_of_mass[static_cast<std::size_t>(c)].z;
     }

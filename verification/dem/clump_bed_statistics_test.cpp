@@ -6,11 +6,11 @@
 /// treated members as spheres is shown wrong on the same bed; the slab integration of a clump cut
 /// by the window against symmetry and the one-sphere case.
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 #include <cstdio>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "touchdown/clump_pose.hpp"
 #include "touchdown/regolith/bed_generator.hpp"
@@ -19,14 +19,15 @@
 namespace touchdown::regolith {
 namespace {
 
-constexpr double kRadius = 0.01;                  // member radius, m
-constexpr double kSeparation = 1.0 * kRadius;     // centre distance of a dimer's members
+constexpr double kRadius = 0.01;               // member radius, m
+constexpr double kSeparation = 1.0 * kRadius;  // centre distance of a dimer's members
 constexpr double kDensity = 2000.0;
 
 /// The union of two spheres of radius r whose centres are d < 2 r apart: twice the sphere less
 /// the lens pi (4 r + d) (2 r - d)^2 / 12.
 double dimer_union_volume(double r, double d) {
-  return 2.0 * (4.0 / 3.0) * M_PI * r * r * r - M_PI * (4.0 * r + d) * (2.0 * r - d) * (2.0 * r - d) / 12.0;
+  return 2.0 * (4.0 / 3.0) * M_PI * r * r * r -
+         M_PI * (4.0 * r + d) * (2.0 * r - d) * (2.0 * r - d) / 12.0;
 }
 
 Material grain() {
@@ -120,10 +121,11 @@ TEST(ClumpBedStatistics, TheSphereCountOfTheSameBedIsWrong) {
   const double v_sphere = (4.0 / 3.0) * M_PI * kRadius * kRadius * kRadius;
   const double phi_spheres = l.nx * l.ny * 2.0 * v_sphere / (frame.lateral_area * l.pitch_z);
   const double v_union = dimer_union_volume(kRadius, kSeparation);
-  std::printf("solid fraction: as spheres %.6f, as clumps %.6f (lens share %.4f); coordination "
-              "%.4f vs %.4f\n",
-              1.0 - spheres.porosity, 1.0 - clumps.porosity, 1.0 - v_union / (2.0 * v_sphere),
-              spheres.coordination_number, clumps.coordination_number);
+  std::printf(
+      "solid fraction: as spheres %.6f, as clumps %.6f (lens share %.4f); coordination "
+      "%.4f vs %.4f\n",
+      1.0 - spheres.porosity, 1.0 - clumps.porosity, 1.0 - v_union / (2.0 * v_sphere),
+      spheres.coordination_number, clumps.coordination_number);
   // The sphere count's solid fraction is the double-counting one (the same window, exact sphere
   // slices: to rounding, 1e-12).
   EXPECT_NEAR(1.0 - spheres.porosity, phi_spheres, 1e-12);
@@ -135,8 +137,9 @@ TEST(ClumpBedStatistics, TheSphereCountOfTheSameBedIsWrong) {
   // Its contacts hold the one member pair per clump; per sphere, not per grain.
   const std::int64_t grains = l.nx * l.ny * l.layers;
   EXPECT_EQ(spheres.contacts, clumps.contacts + grains);
-  EXPECT_DOUBLE_EQ(spheres.coordination_number,
-                   2.0 * static_cast<double>(clumps.contacts + grains) / (2.0 * static_cast<double>(grains)));
+  EXPECT_DOUBLE_EQ(
+      spheres.coordination_number,
+      2.0 * static_cast<double>(clumps.contacts + grains) / (2.0 * static_cast<double>(grains)));
 }
 
 TEST(ClumpBedStatistics, UnionSliceVolumeMatchesSymmetryAndTheSphere) {
@@ -165,7 +168,8 @@ TEST(ClumpBedStatistics, UnionSliceVolumeMatchesSymmetryAndTheSphere) {
   }
   // One sphere, or spheres that overlap nothing: the exact slices.
   const std::vector<Vec3> one{{0.0, 0.0, 0.0}};
-  EXPECT_EQ(union_slice_volume(one, {r}, -0.3 * r, 0.5 * r, 400), sphere_slice_volume(0.0, r, -0.3 * r, 0.5 * r));
+  EXPECT_EQ(union_slice_volume(one, {r}, -0.3 * r, 0.5 * r, 400),
+            sphere_slice_volume(0.0, r, -0.3 * r, 0.5 * r));
   const std::vector<Vec3> apart{{0.0, 0.0, 0.0}, {3.0 * r, 0.0, 0.0}};
   EXPECT_EQ(union_slice_volume(apart, {r, r}, -0.3 * r, 0.5 * r, 400),
             2.0 * sphere_slice_volume(0.0, r, -0.3 * r, 0.5 * r));
@@ -203,12 +207,13 @@ TEST(ClumpBedStatistics, AGeneratedDimerBedIsMeasuredByGrains) {
   const BedFrame frame{0.0, 0.4 * 0.4};
   const BedStatistics grains = bed.statistics;  // the generator measures by grains
   const BedStatistics spheres = measure_bed(s.particles, s.materials, frame);
-  std::printf("150 dimers: porosity %.4f by grains, %.4f as spheres; coordination %.3f per grain "
-              "(core %.3f), %.3f per sphere; rattlers %.3f vs %.3f; contacts %lld vs %lld\n",
-              grains.porosity, spheres.porosity, grains.coordination_number,
-              grains.core_coordination_number, spheres.coordination_number,
-              grains.rattler_fraction, spheres.rattler_fraction,
-              static_cast<long long>(grains.contacts), static_cast<long long>(spheres.contacts));
+  std::printf(
+      "150 dimers: porosity %.4f by grains, %.4f as spheres; coordination %.3f per grain "
+      "(core %.3f), %.3f per sphere; rattlers %.3f vs %.3f; contacts %lld vs %lld\n",
+      grains.porosity, spheres.porosity, grains.coordination_number,
+      grains.core_coordination_number, spheres.coordination_number, grains.rattler_fraction,
+      spheres.rattler_fraction, static_cast<long long>(grains.contacts),
+      static_cast<long long>(spheres.contacts));
   EXPECT_EQ(grains.grain_count, 150);
   double unions = 0.0;
   const double v_unit = dimer_union_volume(1.0, 1.0);

@@ -13,6 +13,7 @@
 /// built, so the force sums have the same order. The control (no body states: the pose rounded
 /// through the template frame) shows the test can fail.
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -23,8 +24,6 @@
 #include <iterator>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "touchdown/backend.hpp"
 #include "touchdown/errors.hpp"
@@ -55,7 +54,9 @@ fs::path fresh_folder(const std::string& name) {
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-bool same_bits(Vec3 a, Vec3 b) { return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z); }
+bool same_bits(Vec3 a, Vec3 b) {
+  return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
+}
 bool same_bits(const mbd::Quaternion& a, const mbd::Quaternion& b) {
   return same_bits(a.w, b.w) && same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
 }
@@ -162,7 +163,8 @@ Compared compare(const Backend& a, const Backend& b) {
                      !same_bits(pa.particles.velocity[i], pb.particles.velocity[i]) ||
                      !same_bits(pa.particles.angular_velocity[i], pb.particles.angular_velocity[i]);
   }
-  const std::vector<ClumpBodyState> ca = a.read_clump_body_states(), cb = b.read_clump_body_states();
+  const std::vector<ClumpBodyState> ca = a.read_clump_body_states(),
+                                    cb = b.read_clump_body_states();
   EXPECT_EQ(ca.size(), cb.size());
   for (std::size_t c = 0; c < ca.size() && c < cb.size(); ++c) {
     out.clumps += !same_bits(ca[c].centre_of_mass, cb[c].centre_of_mass) ||
@@ -193,9 +195,10 @@ TEST(ClumpRestart, RestartedClumpRunContinuesBitwise) {
     contacts[part][0] += s.particle_contacts;
     contacts[part][1] += s.wall_contacts;
   }
-  fmt::print("contacts seen every 10 steps: before the restart {} particle, {} wall; after {} "
-             "particle, {} wall\n",
-             contacts[0][0], contacts[0][1], contacts[1][0], contacts[1][1]);
+  fmt::print(
+      "contacts seen every 10 steps: before the restart {} particle, {} wall; after {} "
+      "particle, {} wall\n",
+      contacts[0][0], contacts[0][1], contacts[1][0], contacts[1][1]);
   for (const auto& part : contacts) {
     EXPECT_GT(part[0], 0);
     EXPECT_GT(part[1], 0);
@@ -217,7 +220,8 @@ TEST(ClumpRestart, RestartedClumpRunContinuesBitwise) {
     // The sidecar gives every frame's particles point data `clump` (ParaView colours members by
     // their clump): three frames (0, N/2, N).
     std::ifstream xdmf(run_paths(folder, "first").xdmf);
-    const std::string text((std::istreambuf_iterator<char>(xdmf)), std::istreambuf_iterator<char>());
+    const std::string text((std::istreambuf_iterator<char>(xdmf)),
+                           std::istreambuf_iterator<char>());
     std::size_t count = 0;
     for (std::size_t at = text.find("/clumps/member_clump"); at != std::string::npos;
          at = text.find("/clumps/member_clump", at + 1)) {
@@ -273,15 +277,14 @@ TEST(ClumpRestart, ABedFrameAtRestComesBackAsClumpsOrAsLooseSpheresOnRequest) {
   const fs::path file = run_to_file(first, folder, "first");
   // Without keep_velocities: the clumps at rest (records and body states), at the frame's pose,
   // shifted by `translate`.
-  const SceneFile bed = load_scene_text(
-      fmt::format(R"({}particles:
+  const SceneFile bed = load_scene_text(fmt::format(R"({}particles:
   - list:
       - {{position: [0.0, 0.02, 0.05], radius: 0.002, material: grain}}
   - from_run: {{file: {}, translate: [0, 0, 0.001]}}
 time: {{step: {:.17g}, end: {:.17g}}}
 )",
-                  kMaterials, file.string(), dt, 10.0 * dt),
-      folder / "bed.yaml");
+                                                    kMaterials, file.string(), dt, 10.0 * dt),
+                                        folder / "bed.yaml");
   const RunFrame last = read_run_frame(file, -1);
   ASSERT_EQ(bed.scene.clumps.bodies.size(), 6u);
   for (std::size_t c = 0; c < 6; ++c) {
@@ -290,7 +293,8 @@ time: {{step: {:.17g}, end: {:.17g}}}
     EXPECT_EQ(body.velocity.x, 0.0);
     ASSERT_TRUE(body.body_state.has_value());
     EXPECT_EQ(norm(body.body_state->angular_momentum), 0.0);
-    EXPECT_EQ(body.body_state->centre_of_mass.z, last.clumps.bodies[c].body_state->centre_of_mass.z + 0.001);
+    EXPECT_EQ(body.body_state->centre_of_mass.z,
+              last.clumps.bodies[c].body_state->centre_of_mass.z + 0.001);
   }
   const auto backend = make_backend(BackendKind::cpu, bed.scene, one_thread());
   EXPECT_EQ(backend->read_clumps().size(), 6u);
@@ -334,12 +338,14 @@ TEST(ClumpRestart, AClumpBedFileComesBackAsClumps) {
   ASSERT_TRUE(frame.has_clumps);
   EXPECT_FALSE(frame.clumps.bodies[0].body_state.has_value());
   const SceneFile loaded = load_scene_text(
-      fmt::format("{}particles:\n  - from_run: {{file: {}}}\ntime: {{step: {:.17g}, end: {:.17g}}}\n",
-                  kMaterials, file.string(), dt, 10.0 * dt),
+      fmt::format(
+          "{}particles:\n  - from_run: {{file: {}}}\ntime: {{step: {:.17g}, end: {:.17g}}}\n",
+          kMaterials, file.string(), dt, 10.0 * dt),
       folder / "load.yaml");
   ASSERT_EQ(loaded.scene.clumps.bodies.size(), 6u);
   for (std::size_t c = 0; c < 6; ++c) {
-    EXPECT_EQ(loaded.scene.clumps.bodies[c].first_particle, bed.scene.clumps.bodies[c].first_particle);
+    EXPECT_EQ(loaded.scene.clumps.bodies[c].first_particle,
+              bed.scene.clumps.bodies[c].first_particle);
     EXPECT_EQ(loaded.scene.clumps.bodies[c].position.z, bed.scene.clumps.bodies[c].position.z);
   }
   const auto again = make_backend(BackendKind::cpu, loaded.scene, one_thread());
@@ -368,7 +374,8 @@ TEST(ClumpRestart, AFrameWithoutClumpsStillReads) {
   EXPECT_FALSE(f.has_clumps);
   {
     std::ifstream xdmf(folder / "old.xdmf");
-    const std::string text((std::istreambuf_iterator<char>(xdmf)), std::istreambuf_iterator<char>());
+    const std::string text((std::istreambuf_iterator<char>(xdmf)),
+                           std::istreambuf_iterator<char>());
     EXPECT_EQ(text.find("clump"), std::string::npos);  // nothing about clumps in the sidecar
   }
   EXPECT_TRUE(f.member_clump.empty());
@@ -380,10 +387,10 @@ TEST(ClumpRestart, AFrameWithoutClumpsStillReads) {
   EXPECT_EQ(plain.scene.particles.size(), 2u);
   EXPECT_TRUE(plain.scene.clumps.bodies.empty());
   try {
-    load_scene_text(fmt::format("{}particles:\n  - from_run: {{file: {}, clumps: true}}\n{}",
-                                kMaterials, (folder / "old.h5").string(),
-                                "time: {step: 1.0e-6, end: 1.0e-5}\n"),
-                    folder / "asks.yaml");
+    load_scene_text(
+        fmt::format("{}particles:\n  - from_run: {{file: {}, clumps: true}}\n{}", kMaterials,
+                    (folder / "old.h5").string(), "time: {step: 1.0e-6, end: 1.0e-5}\n"),
+        folder / "asks.yaml");
     ADD_FAILURE() << "clumps: true on a frame without clumps was accepted";
   } catch (const InvalidSceneError& e) {
     EXPECT_NE(std::string(e.what()).find("has no clumps"), std::string::npos) << e.what();
@@ -409,10 +416,11 @@ TEST(ClumpRestart, ClumpDataThatDisagreeWithTheSceneAreRefusedNamingFileAndField
   // The scene names a restored template again with other members.
   {
     const std::string e = refusal(
-        restart_scene(file, "",
-                      "clumps:\n  templates:\n    dimer:\n      members:\n        - {offset: [-0.5, 0, "
-                      "0], radius: 1.0}\n        - {offset: [0.5, 0, 0], radius: 0.9}\n",
-                      dt, end),
+        restart_scene(
+            file, "",
+            "clumps:\n  templates:\n    dimer:\n      members:\n        - {offset: [-0.5, 0, "
+            "0], radius: 1.0}\n        - {offset: [0.5, 0, 0], radius: 0.9}\n",
+            dt, end),
         folder / "r1.yaml");
     EXPECT_NE(e.find(file.string()), std::string::npos) << e;
     EXPECT_NE(e.find("template_member_radius of member 1"), std::string::npos) << e;
@@ -420,10 +428,11 @@ TEST(ClumpRestart, ClumpDataThatDisagreeWithTheSceneAreRefusedNamingFileAndField
   // ... with the same members: accepted, the restored bodies kept.
   {
     const SceneFile ok = load_scene_text(
-        restart_scene(file, "",
-                      "clumps:\n  templates:\n    dimer:\n      members:\n        - {offset: [-0.5, 0, "
-                      "0], radius: 1.0}\n        - {offset: [0.5, 0, 0], radius: 1.0}\n",
-                      dt, end),
+        restart_scene(
+            file, "",
+            "clumps:\n  templates:\n    dimer:\n      members:\n        - {offset: [-0.5, 0, "
+            "0], radius: 1.0}\n        - {offset: [0.5, 0, 0], radius: 1.0}\n",
+            dt, end),
         folder / "r2.yaml");
     EXPECT_EQ(ok.scene.clumps.bodies.size(), 6u);
     EXPECT_EQ(ok.scene.clumps.templates.size(), 2u);
@@ -432,10 +441,11 @@ TEST(ClumpRestart, ClumpDataThatDisagreeWithTheSceneAreRefusedNamingFileAndField
   // the restored ones: seven clumps, the new one's members after the frame's particles.
   {
     const SceneFile more = load_scene_text(
-        restart_scene(file, "",
-                      "clumps:\n  templates: {}\n  bodies:\n    - {template: dimer, material: grain, "
-                      "scale: 0.003, position: [0, 0, 0.08]}\n",
-                      dt, end),
+        restart_scene(
+            file, "",
+            "clumps:\n  templates: {}\n  bodies:\n    - {template: dimer, material: grain, "
+            "scale: 0.003, position: [0, 0, 0.08]}\n",
+            dt, end),
         folder / "r2b.yaml");
     ASSERT_EQ(more.scene.clumps.bodies.size(), 7u);
     EXPECT_FALSE(more.scene.clumps.bodies[6].body_state.has_value());
@@ -445,9 +455,13 @@ TEST(ClumpRestart, ClumpDataThatDisagreeWithTheSceneAreRefusedNamingFileAndField
   }
   // Another integration grid than the run's.
   {
-    const std::string e = refusal(
-        restart_scene(file, "", "clumps:\n  integration_columns: 200\n  templates:\n    dimer:\n      members:\n        - {offset: [-0.5, 0, 0], radius: 1.0}\n        - {offset: [0.5, 0, 0], radius: 1.0}\n", dt, end),
-        folder / "r3.yaml");
+    const std::string e =
+        refusal(restart_scene(file, "",
+                              "clumps:\n  integration_columns: 200\n  templates:\n    dimer:\n     "
+                              " members:\n        - {offset: [-0.5, 0, 0], radius: 1.0}\n        - "
+                              "{offset: [0.5, 0, 0], radius: 1.0}\n",
+                              dt, end),
+                folder / "r3.yaml");
     EXPECT_NE(e.find(file.string()), std::string::npos) << e;
     EXPECT_NE(e.find("integration_columns"), std::string::npos) << e;
   }
