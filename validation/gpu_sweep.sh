@@ -182,6 +182,20 @@ geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.4 ""
 # 60-68 kN, 330-380 mm (the unbonded soil moved -4 % / -5 % from the 0.8 m CPU bed to this one).
 run s7_r45_eq6_mu05_b110       calibrated_bonded 0.045 1 0.05 1e-5 --rigid-walls --rolling-friction 0.5 \
   --rolling-model elastic_plastic --tensile-strength 110e3 --shear-strength 27.5e3 --gap-tolerance 0.02
+# The column-free bed (the bed generator's --placement random, random sequential addition: the
+# lattice's beds are stacks of near-vertical columns, docs/theory/bonds.md). PREDICTIONS:
+# T7 (~20 s) the calibrated unbonded soil (mu_r 0.5; C0: 58.3 kN, 485 mm on the lattice bed) on it:
+# 50-65 kN, 420-600 mm (its friction angle is set by mu_r and the density more than by the columns).
+run s7_r45_eq6_mu05_random     calibrated 0.045 1 0.05 1e-5 --no-bonds --rigid-walls --rolling-friction 0.5 \
+  --rolling-model elastic_plastic --placement random
+# T8 (~15 s) mu_r 1.0 on it (the lattice beds jam at mu_r >= 0.7 in the triaxial test): either the
+# overlap guard stops it, or 60-80 kN and 250-450 mm.
+run s7_r45_eq6_mu10_random     calibrated 0.045 1 0.05 1e-5 --no-bonds --rigid-walls --rolling-friction 1.0 \
+  --rolling-model elastic_plastic --placement random
+geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.25 ""
+# T9 (~15 s) T1 on the column-free bed. PREDICTION: within 10 % of T1 in force, 0 to +25 % in
+# penetration (bonded columns under the pads carry load stiffly).
+run s7_r45_eq6_s200_random     primary 0.045 1 0.05  1e-5 --stage1-stroke 0.2 --placement random
 geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.4 ""
 # C0 (~15 s) the calibrated soil on the Eq. 6 bed (s4_r45_eq6's set-up: R = 45 mm, seed 1, levelled,
 # 0.05 of Rayleigh, buffered, struts on), 0.4 s (0.25 s when first written; lengthened after the tiny-bed
