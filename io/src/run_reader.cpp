@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "hdf5_helpers.hpp"
+#include "touchdown/clump_pose.hpp"
 #include "touchdown/io/run_file.hpp"
 
 namespace touchdown::io {
@@ -304,6 +305,25 @@ void read_clumps(const H5::Group& frame, RunFrame& out) {
     b.orientation = orientation[c];
     b.velocity = velocity[c];
     b.angular_velocity = angular_velocity[c];
+    // The record must put the members where the frame has them (validate_clumps' tolerance,
+    // 1e-9 of the radius: the rounding of the record's way through the template frame).
+    const double q_norm = quaternion_norm(b.orientation);
+    if (!std::isfinite(q_norm) || !(q_norm > 0.0)) {
+      throw OutputError(fmt::format("clumps/orientation[{}] = ({}, {}, {}, {}) is not a rotation",
+                                    c, b.orientation.w, b.orientation.x, b.orientation.y,
+                                    b.orientation.z));
+    }
+    for (std::size_t k = 0; k < members; ++k) {
+      const std::size_t i = static_cast<std::size_t>(first[c]) + k;
+      const Vec3 x = clump_member_position(shape, b, k);
+      if (!(norm(p.position[i] - x) <= 1e-9 * p.radius[i])) {
+        throw OutputError(fmt::format(
+            "clumps/position[{}] and orientation[{}] put member {} at ({}, {}, {}), but position[{}] "
+            "is ({}, {}, {}) (off by {:.3g} m)",
+            c, c, k, x.x, x.y, x.z, i, p.position[i].x, p.position[i].y, p.position[i].z,
+            norm(p.position[i] - x)));
+      }
+    }
     set.bodies.push_back(b);
   }
   for (std::size_t i = 0; i < n; ++i) {

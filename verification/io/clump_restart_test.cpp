@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "touchdown/backend.hpp"
+#include "touchdown/clump_pose.hpp"
 #include "touchdown/errors.hpp"
 #include "touchdown/io/run_driver.hpp"
 #include "touchdown/io/run_file.hpp"
@@ -487,6 +488,30 @@ TEST(ClumpRestart, ClumpDataThatDisagreeWithTheSceneAreRefusedNamingFileAndField
       const std::string e = err.what();
       EXPECT_NE(e.find((folder / "bad.h5").string()), std::string::npos) << e;
       EXPECT_NE(e.find("template_member_radius"), std::string::npos) << e;
+    }
+  }
+  // A frame whose clump record does not put the members where the frame has them (a turned
+  // orientation): the reader names the file and the record's fields.
+  {
+    const RunFrame last = read_run_frame(file, -1);
+    RunMetadata metadata;
+    metadata.material_names = {"grain", "floor"};
+    ClumpSet bad = last.clumps;
+    bad.bodies[4].orientation = bad.bodies[4].orientation * axis_angle({0.0, 0.0, 1.0}, 1e-6);
+    RunWriter w(run_paths(folder, "turned"), metadata, FrameFields{}, {});
+    ParticleSnapshot s;
+    s.particles = last.particles;
+    s.force.assign(s.particles.size(), Vec3{});
+    s.torque.assign(s.particles.size(), Vec3{});
+    w.write_frame(0.0, 0, s, {}, {}, bad);
+    w.close("completed", "");
+    try {
+      read_run_frame(folder / "turned.h5", -1);
+      ADD_FAILURE() << "a clump record off its members was accepted";
+    } catch (const OutputError& err) {
+      const std::string e = err.what();
+      EXPECT_NE(e.find((folder / "turned.h5").string()), std::string::npos) << e;
+      EXPECT_NE(e.find("clumps/position[4] and orientation[4]"), std::string::npos) << e;
     }
   }
   // A body state that does not belong to the pose: the backend refuses it, naming the field.
