@@ -184,6 +184,7 @@ run s7_r45_eq6_mu05_b110       calibrated_bonded 0.045 1 0.05 1e-5 --rigid-walls
   --rolling-model elastic_plastic --tensile-strength 110e3 --shear-strength 27.5e3 --gap-tolerance 0.02
 # The column-free bed (the bed generator's --placement random, random sequential addition: the
 # lattice's beds are stacks of near-vertical columns, docs/theory/bonds.md). PREDICTIONS:
+geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.4 "_random"  # its own bed cache (a cache names its placement)
 # T7 (~20 s) the calibrated unbonded soil (mu_r 0.5; C0: 58.3 kN, 485 mm on the lattice bed) on it:
 # 50-65 kN, 420-600 mm (its friction angle is set by mu_r and the density more than by the columns).
 run s7_r45_eq6_mu05_random     calibrated 0.045 1 0.05 1e-5 --no-bonds --rigid-walls --rolling-friction 0.5 \
