@@ -193,7 +193,7 @@ run s7_r45_eq6_mu05_random     calibrated 0.045 1 0.05 1e-5 --no-bonds --rigid-w
 # overlap guard stops it, or 60-80 kN and 250-450 mm.
 run s7_r45_eq6_mu10_random     calibrated 0.045 1 0.05 1e-5 --no-bonds --rigid-walls --rolling-friction 1.0 \
   --rolling-model elastic_plastic --placement random
-geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.25 ""
+geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.25 "_random"
 # T9 (~15 s) T1 on the column-free bed. PREDICTION: within 10 % of T1 in force, 0 to +25 % in
 # penetration (bonded columns under the pads carry load stiffly).
 run s7_r45_eq6_s200_random     primary 0.045 1 0.05  1e-5 --stage1-stroke 0.2 --placement random
