@@ -1,0 +1,87 @@
+backend: cuda-double (NVIDIA H200, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: bonded
+rolling_friction: 0.5
+rolling_model: elastic_plastic
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+grain: sphere
+placement: lattice
+particles: 220668
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.4046
+bulk_density: 815.6
+coordination: 5.102
+stage1_stroke_m: 0.100
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 618638
+absorbing: false
+fidelity: rigid_with_buffers
+time_step_s: 5.87249e-05
+step_fraction: 0.0500
+first_contact_s: 0.00211
+peak_leg_force_kN: 67.521
+peak_leg_force_time_s: 0.03559
+peak_leg_fz_kN: [67.284, 63.652, 63.767, 61.860]
+peak_total_force_kN: 249.223
+strut_contacts: true
+peak_strut_force_kN: [1.774, 0.227, 0.455, 1.205]
+peak_total_strut_force_kN: 1.774
+max_strut_contact_count: 5
+peak_buffer_force_kN: [50.000, 50.000, 50.000, 50.000]
+max_pad_penetration_mm: [321.40, 300.69, 330.39, 370.37]
+mean_max_pad_penetration_mm: 330.71
+final_mean_pad_penetration_mm: 280.51
+max_com_descent_mm: 357.34
+time_of_max_com_descent_s: 0.10612
+final_com_descent_mm: 305.68
+landing_time_s: 0.10400
+final_cabin_vz: -0.7501
+max_buffer_stroke_mm: [13.83, 20.44, 39.21, 8.94]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 101237.4
+lander_mechanical_end_J: 35226.1
+buffer_crush_work_J: 3920.7
+soil_dissipated_J: 60387.2
+soil_mechanical_gain_J: 1699.7
+soil_damping_J: 8626.5
+soil_friction_J: 39955.3
+bond_breakage_J: 1245.5
+bond_break_contact_J: 1203.5
+boundary_absorbed_J: 0.0
+broken_bonds: 82186
+max_particle_overlap_ratio_sampled: 0.320
+ledger_E0_J: 57512.9
+ledger_E1_J: 3.8
+ledger_E2_J: -8505.3
+ledger_E3_J: 3923.7
+ledger_E4_J: 62090.7
+ledger_E4_measured_J: 62086.9
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: 6.589e-05
+max_ledger_closure: 6.589e-05
+final_closure: -3.695e-06
+max_closure: 3.695e-06
+steps: 6812
+wall_s: 12.1
+bed_wall_s: 0.2
+stopped: no (ran to the end)

@@ -1,0 +1,87 @@
+backend: cuda-double (NVIDIA H200, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: bonded
+rolling_friction: 0
+rolling_model: constant_torque
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+grain: sphere
+placement: lattice
+particles: 220668
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.4046
+bulk_density: 815.6
+coordination: 5.102
+stage1_stroke_m: 0.200
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 618638
+absorbing: true
+fidelity: rigid_with_buffers
+time_step_s: 5.87249e-05
+step_fraction: 0.0500
+first_contact_s: 0.00211
+peak_leg_force_kN: 100.310
+peak_leg_force_time_s: 0.07487
+peak_leg_fz_kN: [97.892, 100.236, 76.619, 76.713]
+peak_total_force_kN: 319.489
+strut_contacts: true
+peak_strut_force_kN: [0.000, 0.000, 0.000, 0.000]
+peak_total_strut_force_kN: 0.000
+max_strut_contact_count: 0
+peak_buffer_force_kN: [134.826, 216.408, 50.000, 50.000]
+max_pad_penetration_mm: [106.83, 113.37, 124.04, 123.97]
+mean_max_pad_penetration_mm: 117.05
+final_mean_pad_penetration_mm: 8.48
+max_com_descent_mm: 280.21
+time_of_max_com_descent_s: 0.08304
+final_com_descent_mm: 152.99
+landing_time_s: 0.08092
+final_cabin_vz: 0.0752
+max_buffer_stroke_mm: [201.08, 201.16, 184.98, 169.42]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 101237.4
+lander_mechanical_end_J: 38893.3
+buffer_crush_work_J: 37620.4
+soil_dissipated_J: 24577.2
+soil_mechanical_gain_J: -1246.5
+soil_damping_J: 5871.7
+soil_friction_J: 14806.8
+bond_breakage_J: 2262.5
+bond_break_contact_J: 54.2
+boundary_absorbed_J: 1690.3
+broken_bonds: 1237
+max_particle_overlap_ratio_sampled: 0.429
+ledger_E0_J: 57512.9
+ledger_E1_J: 0.0
+ledger_E2_J: -4831.3
+ledger_E3_J: 37620.4
+ledger_E4_J: 24723.7
+ledger_E4_measured_J: 24717.2
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: 1.130e-04
+max_ledger_closure: 1.130e-04
+final_closure: -6.332e-06
+max_closure: 6.333e-06
+steps: 4258
+wall_s: 12.8
+bed_wall_s: 3.4
+stopped: no (ran to the end)

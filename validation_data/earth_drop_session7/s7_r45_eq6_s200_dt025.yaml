@@ -1,0 +1,87 @@
+backend: cuda-double (NVIDIA H200, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: bonded
+rolling_friction: 0
+rolling_model: constant_torque
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+grain: sphere
+placement: lattice
+particles: 220668
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.4046
+bulk_density: 815.6
+coordination: 5.102
+stage1_stroke_m: 0.200
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 618638
+absorbing: true
+fidelity: rigid_with_buffers
+time_step_s: 2.93624e-05
+step_fraction: 0.0250
+first_contact_s: 0.00211
+peak_leg_force_kN: 86.349
+peak_leg_force_time_s: 0.04795
+peak_leg_fz_kN: [81.246, 81.413, 75.337, 81.676]
+peak_total_force_kN: 312.175
+strut_contacts: true
+peak_strut_force_kN: [0.000, 0.000, 0.000, 0.000]
+peak_total_strut_force_kN: 0.000
+max_strut_contact_count: 0
+peak_buffer_force_kN: [50.000, 50.000, 50.000, 50.000]
+max_pad_penetration_mm: [107.90, 116.70, 125.78, 125.87]
+mean_max_pad_penetration_mm: 119.06
+final_mean_pad_penetration_mm: 2.97
+max_com_descent_mm: 279.62
+time_of_max_com_descent_s: 0.08333
+final_com_descent_mm: 149.44
+landing_time_s: 0.08125
+final_cabin_vz: 0.1087
+max_buffer_stroke_mm: [198.84, 186.88, 176.60, 172.74]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 101237.4
+lander_mechanical_end_J: 38984.2
+buffer_crush_work_J: 36553.4
+soil_dissipated_J: 25512.1
+soil_mechanical_gain_J: -1213.6
+soil_damping_J: 6226.4
+soil_friction_J: 15190.0
+bond_breakage_J: 2465.7
+bond_break_contact_J: 57.5
+boundary_absorbed_J: 1687.4
+broken_bonds: 1366
+max_particle_overlap_ratio_sampled: 0.393
+ledger_E0_J: 57512.9
+ledger_E1_J: 0.0
+ledger_E2_J: -4740.4
+ledger_E3_J: 36553.4
+ledger_E4_J: 25699.8
+ledger_E4_measured_J: 25695.7
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: 7.011e-05
+max_ledger_closure: 7.011e-05
+final_closure: -3.929e-06
+max_closure: 3.929e-06
+steps: 8515
+wall_s: 13.8
+bed_wall_s: 0.2
+stopped: no (ran to the end)

@@ -1,0 +1,87 @@
+backend: cuda-double (NVIDIA H200, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: bonded
+rolling_friction: 0
+rolling_model: constant_torque
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+grain: sphere
+placement: lattice
+particles: 220668
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.4046
+bulk_density: 815.6
+coordination: 5.102
+stage1_stroke_m: 0.200
+structures: 13
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: implicit
+threads: 16
+bonds: 618638
+absorbing: true
+fidelity: flexible
+time_step_s: 5.87249e-05
+step_fraction: 0.0500
+first_contact_s: 0.00211
+peak_leg_force_kN: 85.592
+peak_leg_force_time_s: 0.06442
+peak_leg_fz_kN: [80.033, 79.208, 77.446, 80.914]
+peak_total_force_kN: 305.071
+strut_contacts: true
+peak_strut_force_kN: [0.000, 0.000, 0.000, 0.000]
+peak_total_strut_force_kN: 0.000
+max_strut_contact_count: 0
+peak_buffer_force_kN: [50.000, 50.000, 50.000, 50.000]
+max_pad_penetration_mm: [106.21, 105.15, 120.36, 133.11]
+mean_max_pad_penetration_mm: 116.20
+final_mean_pad_penetration_mm: -0.68
+max_com_descent_mm: 280.41
+time_of_max_com_descent_s: 0.08263
+final_com_descent_mm: 144.96
+landing_time_s: 0.08057
+final_cabin_vz: 0.1305
+max_buffer_stroke_mm: [194.29, 193.73, 191.97, 174.39]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 101237.4
+lander_mechanical_end_J: 39111.1
+buffer_crush_work_J: 37518.9
+soil_dissipated_J: 24481.6
+soil_mechanical_gain_J: -1259.6
+soil_damping_J: 5814.7
+soil_friction_J: 14739.4
+bond_breakage_J: 2294.4
+bond_break_contact_J: 56.0
+boundary_absorbed_J: 1689.0
+broken_bonds: 1234
+max_particle_overlap_ratio_sampled: 0.413
+ledger_E0_J: 57512.9
+ledger_E1_J: 70.8
+ledger_E2_J: -3973.2
+ledger_E3_J: 37518.9
+ledger_E4_J: 24607.4
+ledger_E4_measured_J: 24630.3
+structure_strain_J: 70.83
+structure_kinetic_J: 640.29
+structure_damping_J: 0.00
+structure_frame_work_J: 711.05
+peak_structure_strain_J: 1200.74
+time_of_peak_structure_strain_s: 0.07822
+final_ledger_closure: -3.979e-04
+max_ledger_closure: 5.903e-04
+final_closure: 2.230e-05
+max_closure: 3.308e-05
+steps: 4258
+wall_s: 16.3
+bed_wall_s: 0.3
+stopped: no (ran to the end)

@@ -1,0 +1,87 @@
+backend: cuda-double (NVIDIA H200, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: bonded
+rolling_friction: 0
+rolling_model: constant_torque
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+grain: sphere
+placement: lattice
+particles: 221066
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.4046
+bulk_density: 815.7
+coordination: 5.103
+stage1_stroke_m: 0.200
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 620054
+absorbing: true
+fidelity: rigid_with_buffers
+time_step_s: 5.87248e-05
+step_fraction: 0.0500
+first_contact_s: 0.00270
+peak_leg_force_kN: 127.688
+peak_leg_force_time_s: 0.05890
+peak_leg_fz_kN: [127.590, 79.111, 78.056, 83.168]
+peak_total_force_kN: 341.783
+strut_contacts: true
+peak_strut_force_kN: [0.000, 0.000, 0.000, 0.000]
+peak_total_strut_force_kN: 0.000
+max_strut_contact_count: 0
+peak_buffer_force_kN: [343.449, 50.000, 50.000, 50.000]
+max_pad_penetration_mm: [128.58, 139.32, 86.53, 101.44]
+mean_max_pad_penetration_mm: 113.97
+final_mean_pad_penetration_mm: -2.06
+max_com_descent_mm: 280.46
+time_of_max_com_descent_s: 0.08239
+final_com_descent_mm: 123.51
+landing_time_s: 0.07969
+final_cabin_vz: 0.2606
+max_buffer_stroke_mm: [201.28, 176.02, 172.43, 191.48]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 101413.8
+lander_mechanical_end_J: 39955.9
+buffer_crush_work_J: 36846.4
+soil_dissipated_J: 24503.3
+soil_mechanical_gain_J: -1730.4
+soil_damping_J: 6016.0
+soil_friction_J: 14395.4
+bond_breakage_J: 2283.6
+bond_break_contact_J: 56.5
+boundary_absorbed_J: 1864.8
+broken_bonds: 1202
+max_particle_overlap_ratio_sampled: 0.404
+ledger_E0_J: 57512.9
+ledger_E1_J: 0.0
+ledger_E2_J: -3945.0
+ledger_E3_J: 36846.4
+ledger_E4_J: 24611.4
+ledger_E4_measured_J: 24605.0
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: 1.121e-04
+max_ledger_closure: 1.134e-04
+final_closure: -6.281e-06
+max_closure: 6.356e-06
+steps: 4258
+wall_s: 12.4
+bed_wall_s: 3.3
+stopped: no (ran to the end)

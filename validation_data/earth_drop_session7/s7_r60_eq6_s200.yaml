@@ -1,0 +1,87 @@
+backend: cuda-double (NVIDIA H200, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: bonded
+rolling_friction: 0
+rolling_model: constant_torque
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+grain: sphere
+placement: lattice
+particles: 91143
+radius_mm: 60.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.4083
+bulk_density: 810.6
+coordination: 5.001
+stage1_stroke_m: 0.200
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 250044
+absorbing: true
+fidelity: rigid_with_buffers
+time_step_s: 7.82999e-05
+step_fraction: 0.0500
+first_contact_s: 0.00329
+peak_leg_force_kN: 129.098
+peak_leg_force_time_s: 0.05724
+peak_leg_fz_kN: [80.217, 122.666, 77.790, 128.743]
+peak_total_force_kN: 376.174
+strut_contacts: true
+peak_strut_force_kN: [0.000, 0.000, 0.000, 0.000]
+peak_total_strut_force_kN: 0.000
+max_strut_contact_count: 0
+peak_buffer_force_kN: [50.000, 327.337, 50.000, 341.034]
+max_pad_penetration_mm: [95.96, 102.59, 125.99, 104.21]
+mean_max_pad_penetration_mm: 107.19
+final_mean_pad_penetration_mm: -13.05
+max_com_descent_mm: 269.69
+time_of_max_com_descent_s: 0.07822
+final_com_descent_mm: 83.82
+landing_time_s: 0.07501
+final_cabin_vz: 0.3813
+max_buffer_stroke_mm: [195.12, 201.26, 163.55, 201.28]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 100864.6
+lander_mechanical_end_J: 40544.6
+buffer_crush_work_J: 37833.3
+soil_dissipated_J: 22288.9
+soil_mechanical_gain_J: -1243.8
+soil_damping_J: 5714.2
+soil_friction_J: 12533.0
+bond_breakage_J: 2008.6
+bond_break_contact_J: 52.2
+boundary_absorbed_J: 2085.3
+broken_bonds: 445
+max_particle_overlap_ratio_sampled: 0.411
+ledger_E0_J: 57512.9
+ledger_E1_J: 0.0
+ledger_E2_J: -2807.1
+ledger_E3_J: 37833.3
+ledger_E4_J: 22486.6
+ledger_E4_measured_J: 22486.4
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: 4.972e-06
+max_ledger_closure: 1.328e-04
+final_closure: -2.821e-07
+max_closure: 7.538e-06
+steps: 3193
+wall_s: 4.7
+bed_wall_s: 1.2
+stopped: no (ran to the end)
