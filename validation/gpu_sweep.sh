@@ -197,6 +197,13 @@ geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.25 "_random"
 # T9 (~15 s) T1 on the column-free bed. PREDICTION: within 10 % of T1 in force, 0 to +25 % in
 # penetration (bonded columns under the pads carry load stiffly).
 run s7_r45_eq6_s200_random     primary 0.045 1 0.05  1e-5 --stage1-stroke 0.2 --placement random
+geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.4 "_d20"
+# T10 (~30 s) the 2.0 dimers at mu_r 0.5 (docs/validation.md, "Session 7: a clump soil on the drop":
+# 68.7 kN, 314 mm on the 0.8 m CPU bed, absorbing walls) on the Eq. 6 bed; rigid walls (the CUDA
+# backend refuses clumps with absorbing planes). PREDICTION: 60-72 kN, 270-330 mm (the spheres'
+# soils were 4-10 % shallower on this bed than on the 0.8 m one).
+run s7_d20_eq6_mu05            clump_d20 0.045 1 0.05 1e-5 --no-bonds --rigid-walls --grain dimer --member-spacing 2.0 \
+  --rolling-friction 0.5 --rolling-model elastic_plastic
 geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.4 ""
 # C0 (~15 s) the calibrated soil on the Eq. 6 bed (s4_r45_eq6's set-up: R = 45 mm, seed 1, levelled,
 # 0.05 of Rayleigh, buffered, struts on), 0.4 s (0.25 s when first written; lengthened after the tiny-bed
