@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "touchdown/bonds.hpp"
+#include "touchdown/contact_history.hpp"
 #include "touchdown/core/vec3.hpp"
 #include "touchdown/mbd/multibody_description.hpp"
 
@@ -242,6 +243,11 @@ struct Scene {
   mbd::MultibodyDescription multibody;
   /// Rigid multi-sphere clumps (none by default; the CPU reference and the CUDA backend run them).
   ClumpSet clumps;
+  /// Restored contact state of a restart (`particles: - from_run` on a frame with a
+  /// contact_history group; contact_history.hpp). None: every contact starts without history and
+  /// the forces of step 0 are evaluated at the set-up. The CPU reference takes it; the CUDA
+  /// backend refuses a scene that has it.
+  std::optional<ContactHistory> contact_history;
 };
 
 }  // namespace touchdown
