@@ -197,6 +197,12 @@ geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.25 "_random"
 # T9 (~15 s) T1 on the column-free bed. PREDICTION: within 10 % of T1 in force, 0 to +25 % in
 # penetration (bonded columns under the pads carry load stiffly).
 run s7_r45_eq6_s200_random     primary 0.045 1 0.05  1e-5 --stage1-stroke 0.2 --placement random
+# T11-T13, T9's checks (written after T9: 99.5 / 84.0 kN, 105.8 mm). PREDICTIONS: the flexible level
+# within 3 % of T9 in penetration (T4 against T1: -0.7 %); half the step within 3 %; R = 60 mm
+# -5 to -15 % in penetration (T5 against T1: -8 %).
+run s7_r45_eq6_s200_random_flexible primary 0.045 1 0.05 1e-5 --stage1-stroke 0.2 --placement random --fidelity flexible --threads "$THREADS"
+run s7_r45_eq6_s200_random_dt025    primary 0.045 1 0.025 1e-5 --stage1-stroke 0.2 --placement random
+run s7_r60_eq6_s200_random          primary 0.060 1 0.05 1e-5 --stage1-stroke 0.2 --placement random
 geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.4 "_d20"
 # T10 (~30 s) the 2.0 dimers at mu_r 0.5 (docs/validation.md, "Session 7: a clump soil on the drop":
 # 68.7 kN, 314 mm on the 0.8 m CPU bed, absorbing walls) on the Eq. 6 bed; rigid walls (the CUDA
