@@ -10,7 +10,8 @@ add_library(touchdown_cpu_dem
   mesh_wall_set.cpp
   capsule_wall_set.cpp
   clump_mass_properties.cpp
-  clump_motion.cpp)
+  clump_motion.cpp
+  contact_history_state.cpp)
 target_include_directories(touchdown_cpu_dem PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(touchdown_cpu_dem
   PUBLIC touchdown_interface

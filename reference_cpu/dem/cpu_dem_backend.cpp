@@ -102,10 +102,16 @@ CpuDemSimulation::CpuDemSimulation(const Scene& input, const BackendOptions& opt
   update_plane_states();
   rebuild();
   rebuilds_ = 0;
+  // A restart's springs enter the set-up evaluation (plane forces, energies at t = 0); that
+  // evaluation turns them into the tangent plane again and caps them with damping from the
+  // full-step velocities, so the exact state of step N and its forces are put back after it:
+  // the first kick then is the uninterrupted run's (docs/scene-format.md).
+  if (scene.contact_history) restore_contact_history(*scene.contact_history, false);
   compute_pair_contacts(0.0);
   evaluate_mesh_contacts(0.0, true);
   evaluate_capsule_contacts(0.0, true);
   gather_and_kick(0.0, 0.0);
+  if (scene.contact_history) restore_contact_history(*scene.contact_history, true);
   if (first_non_finite_ >= 0) throw_blow_up("non-finite force at the start", first_non_finite_, -1);
   if (overlap_.ratio > max_overlap_fraction_) {
     const std::string other =

@@ -167,6 +167,9 @@ class CpuDemSimulation final : public Backend {
   std::vector<BondSnapshot> read_bonds() const override { return bonds_.snapshot(); }
   std::vector<Clump> read_clumps() const override;
   std::vector<ClumpBodyState> read_clump_body_states() const override;
+  /// The touching pairs' and plane contacts' springs and rolling torques, and every particle's
+  /// force and torque of the last step (contact_history_state.cpp).
+  std::optional<ContactHistory> read_contact_history() const override;
   /// Backend::set_plane_velocity: the plane moves on from its current point at `velocity`; the
   /// ledger's rates at the current step are re-taken with the new velocity, so that the
   /// trapezoid over the next step books the work of the plane as it now moves.
@@ -204,6 +207,10 @@ class CpuDemSimulation final : public Backend {
   /// Sets the members' positions, velocities and spins from body c.
   void place_members(const ClumpBody& body);
   void set_up_clumps(const Scene& scene);
+  /// Puts a restart's contact state into the lists by identity (after a build; refuses a pair
+  /// or plane contact the lists do not hold, naming contact_history.pairs[k] / walls[k]) and,
+  /// `with_forces`, the last step's forces and torques of the free spheres it covers.
+  void restore_contact_history(const ContactHistory& history, bool with_forces);
   /// Each particle's share of the bed's mass: a free sphere's own, a clump member's part of its
   /// clump's (M r_k^3 / sum r^3, so a clump counts once; mass_ holds M for every member). The
   /// absorbing planes' bulk density sums it.
