@@ -1,0 +1,87 @@
+backend: cuda-double (NVIDIA H100 80GB HBM3, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: unbonded
+rolling_friction: 0.5
+rolling_model: elastic_plastic
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+grain: sphere
+placement: random
+particles: 221451
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.3981
+bulk_density: 824.7
+coordination: 5.138
+stage1_stroke_m: 0.100
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 0
+absorbing: false
+fidelity: rigid_with_buffers
+time_step_s: 5.87248e-05
+step_fraction: 0.0500
+first_contact_s: 0.00388
+peak_leg_force_kN: 60.692
+peak_leg_force_time_s: 0.02355
+peak_leg_fz_kN: [52.669, 60.578, 53.467, 56.715]
+peak_total_force_kN: 208.650
+strut_contacts: true
+peak_strut_force_kN: [0.304, 0.727, 0.604, 0.631]
+peak_total_strut_force_kN: 0.837
+max_strut_contact_count: 8
+peak_buffer_force_kN: [43.165, 50.000, 42.707, 47.881]
+max_pad_penetration_mm: [421.20, 459.41, 488.59, 432.10]
+mean_max_pad_penetration_mm: 450.32
+final_mean_pad_penetration_mm: 445.50
+max_com_descent_mm: 450.94
+time_of_max_com_descent_s: 0.15333
+final_com_descent_mm: 449.61
+landing_time_s: 0.14945
+final_cabin_vz: 0.0065
+max_buffer_stroke_mm: [0.86, 1.13, 0.85, 0.96]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 100824.0
+lander_mechanical_end_J: 29383.8
+buffer_crush_work_J: 6.7
+soil_dissipated_J: 69821.2
+soil_mechanical_gain_J: 1610.4
+soil_damping_J: 8664.4
+soil_friction_J: 44988.9
+bond_breakage_J: 0.0
+bond_break_contact_J: 0.0
+boundary_absorbed_J: 0.0
+broken_bonds: 0
+max_particle_overlap_ratio_sampled: 0.293
+ledger_E0_J: 57512.9
+ledger_E1_J: 8.2
+ledger_E2_J: -13939.5
+ledger_E3_J: 10.6
+ledger_E4_J: 71433.5
+ledger_E4_measured_J: 71431.6
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: 3.400e-05
+max_ledger_closure: 3.400e-05
+final_closure: -1.887e-06
+max_closure: 1.887e-06
+steps: 6812
+wall_s: 17.5
+bed_wall_s: 5.4
+stopped: no (ran to the end)

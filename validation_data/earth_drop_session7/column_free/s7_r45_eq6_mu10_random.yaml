@@ -1,0 +1,87 @@
+backend: cuda-double (NVIDIA H100 80GB HBM3, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: unbonded
+rolling_friction: 1
+rolling_model: elastic_plastic
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+grain: sphere
+placement: random
+particles: 221451
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.3981
+bulk_density: 824.7
+coordination: 5.138
+stage1_stroke_m: 0.100
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 0
+absorbing: false
+fidelity: rigid_with_buffers
+time_step_s: 5.87248e-05
+step_fraction: 0.0500
+first_contact_s: 0.00388
+peak_leg_force_kN: 65.251
+peak_leg_force_time_s: 0.03723
+peak_leg_fz_kN: [63.314, 64.034, 61.534, 65.094]
+peak_total_force_kN: 247.797
+strut_contacts: true
+peak_strut_force_kN: [0.000, 0.246, 0.000, 0.620]
+peak_total_strut_force_kN: 0.620
+max_strut_contact_count: 1
+peak_buffer_force_kN: [50.000, 50.000, 50.000, 50.000]
+max_pad_penetration_mm: [375.86, 360.50, 345.50, 349.68]
+mean_max_pad_penetration_mm: 357.89
+final_mean_pad_penetration_mm: 269.25
+max_com_descent_mm: 366.39
+time_of_max_com_descent_s: 0.11181
+final_com_descent_mm: 267.50
+landing_time_s: 0.10799
+final_cabin_vz: -0.8082
+max_buffer_stroke_mm: [1.17, 2.06, 4.38, 7.47]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 100824.0
+lander_mechanical_end_J: 35751.9
+buffer_crush_work_J: 553.5
+soil_dissipated_J: 64246.9
+soil_mechanical_gain_J: 270.1
+soil_damping_J: 6963.4
+soil_friction_J: 50377.2
+bond_breakage_J: 0.0
+bond_break_contact_J: 0.0
+boundary_absorbed_J: 0.0
+broken_bonds: 0
+max_particle_overlap_ratio_sampled: 0.375
+ledger_E0_J: 57512.9
+ledger_E1_J: 0.4
+ledger_E2_J: -7560.1
+ledger_E3_J: 553.9
+ledger_E4_J: 64518.6
+ledger_E4_measured_J: 64517.0
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: 2.781e-05
+max_ledger_closure: 2.831e-05
+final_closure: -1.544e-06
+max_closure: 1.571e-06
+steps: 6812
+wall_s: 13.1
+bed_wall_s: 1.0
+stopped: no (ran to the end)

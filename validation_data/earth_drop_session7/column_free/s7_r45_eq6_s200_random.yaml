@@ -1,0 +1,87 @@
+backend: cuda-double (NVIDIA H100 80GB HBM3, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: bonded
+rolling_friction: 0
+rolling_model: constant_torque
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+grain: sphere
+placement: random
+particles: 221451
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.3981
+bulk_density: 824.7
+coordination: 5.138
+stage1_stroke_m: 0.200
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 628378
+absorbing: true
+fidelity: rigid_with_buffers
+time_step_s: 5.87248e-05
+step_fraction: 0.0500
+first_contact_s: 0.00388
+peak_leg_force_kN: 99.530
+peak_leg_force_time_s: 0.07734
+peak_leg_fz_kN: [79.675, 87.698, 87.507, 98.800]
+peak_total_force_kN: 303.874
+strut_contacts: true
+peak_strut_force_kN: [0.000, 0.000, 0.000, 0.000]
+peak_total_strut_force_kN: 0.000
+max_strut_contact_count: 0
+peak_buffer_force_kN: [50.000, 50.000, 98.193, 195.218]
+max_pad_penetration_mm: [116.55, 98.40, 100.55, 107.81]
+mean_max_pad_penetration_mm: 105.83
+final_mean_pad_penetration_mm: 9.28
+max_com_descent_mm: 270.47
+time_of_max_com_descent_s: 0.08357
+final_com_descent_mm: 141.37
+landing_time_s: 0.07975
+final_cabin_vz: 0.0989
+max_buffer_stroke_mm: [195.84, 189.15, 201.05, 201.14]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 100824.0
+lander_mechanical_end_J: 38488.1
+buffer_crush_work_J: 39149.4
+soil_dissipated_J: 22929.5
+soil_mechanical_gain_J: -1278.5
+soil_damping_J: 5813.3
+soil_friction_J: 13213.7
+bond_breakage_J: 2259.3
+bond_break_contact_J: 57.4
+boundary_absorbed_J: 1700.7
+broken_bonds: 1165
+max_particle_overlap_ratio_sampled: 0.471
+ledger_E0_J: 57512.9
+ledger_E1_J: 0.0
+ledger_E2_J: -4823.1
+ledger_E3_J: 39149.4
+ledger_E4_J: 23186.5
+ledger_E4_measured_J: 23180.2
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: 1.092e-04
+max_ledger_closure: 1.092e-04
+final_closure: -6.017e-06
+max_closure: 6.017e-06
+steps: 4258
+wall_s: 12.8
+bed_wall_s: 1.0
+stopped: no (ran to the end)

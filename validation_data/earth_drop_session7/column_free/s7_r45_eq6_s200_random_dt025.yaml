@@ -1,0 +1,87 @@
+backend: cuda-double (NVIDIA H100 80GB HBM3, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: bonded
+rolling_friction: 0
+rolling_model: constant_torque
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+grain: sphere
+placement: random
+particles: 221451
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.3981
+bulk_density: 824.7
+coordination: 5.138
+stage1_stroke_m: 0.200
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 628378
+absorbing: true
+fidelity: rigid_with_buffers
+time_step_s: 2.93624e-05
+step_fraction: 0.0250
+first_contact_s: 0.00388
+peak_leg_force_kN: 105.318
+peak_leg_force_time_s: 0.07816
+peak_leg_fz_kN: [104.820, 89.664, 84.021, 77.769]
+peak_total_force_kN: 320.031
+strut_contacts: true
+peak_strut_force_kN: [2.028, 0.000, 0.000, 0.000]
+peak_total_strut_force_kN: 2.028
+max_strut_contact_count: 1
+peak_buffer_force_kN: [221.485, 50.000, 50.000, 50.000]
+max_pad_penetration_mm: [114.11, 101.43, 100.43, 103.22]
+mean_max_pad_penetration_mm: 104.80
+final_mean_pad_penetration_mm: 19.57
+max_com_descent_mm: 271.60
+time_of_max_com_descent_s: 0.08345
+final_com_descent_mm: 127.22
+landing_time_s: 0.07957
+final_cabin_vz: 0.1999
+max_buffer_stroke_mm: [201.16, 199.17, 196.13, 196.02]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 100824.0
+lander_mechanical_end_J: 38958.3
+buffer_crush_work_J: 39415.7
+soil_dissipated_J: 22340.5
+soil_mechanical_gain_J: -1446.1
+soil_damping_J: 5438.5
+soil_friction_J: 13136.5
+bond_breakage_J: 2133.6
+bond_break_contact_J: 55.7
+boundary_absorbed_J: 1687.7
+broken_bonds: 1079
+max_particle_overlap_ratio_sampled: 0.427
+ledger_E0_J: 57512.9
+ledger_E1_J: 0.0
+ledger_E2_J: -4352.9
+ledger_E3_J: 39415.7
+ledger_E4_J: 22450.0
+ledger_E4_measured_J: 22446.9
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: 5.439e-05
+max_ledger_closure: 5.441e-05
+final_closure: -2.996e-06
+max_closure: 2.997e-06
+steps: 8515
+wall_s: 17.1
+bed_wall_s: 1.0
+stopped: no (ran to the end)

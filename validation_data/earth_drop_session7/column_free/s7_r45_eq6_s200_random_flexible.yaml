@@ -1,0 +1,87 @@
+backend: cuda-double (NVIDIA H100 80GB HBM3, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: bonded
+rolling_friction: 0
+rolling_model: constant_torque
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+grain: sphere
+placement: random
+particles: 221451
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.3981
+bulk_density: 824.7
+coordination: 5.138
+stage1_stroke_m: 0.200
+structures: 13
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: implicit
+threads: 16
+bonds: 628378
+absorbing: true
+fidelity: flexible
+time_step_s: 5.87248e-05
+step_fraction: 0.0500
+first_contact_s: 0.00388
+peak_leg_force_kN: 106.477
+peak_leg_force_time_s: 0.05902
+peak_leg_fz_kN: [90.665, 85.951, 99.175, 84.503]
+peak_total_force_kN: 322.301
+strut_contacts: true
+peak_strut_force_kN: [0.000, 0.000, 0.000, 1.326]
+peak_total_strut_force_kN: 1.326
+max_strut_contact_count: 1
+peak_buffer_force_kN: [50.000, 50.000, 50.000, 50.000]
+max_pad_penetration_mm: [112.43, 101.94, 103.75, 113.58]
+mean_max_pad_penetration_mm: 107.93
+final_mean_pad_penetration_mm: 9.46
+max_com_descent_mm: 269.49
+time_of_max_com_descent_s: 0.08245
+final_com_descent_mm: 130.62
+landing_time_s: 0.07863
+final_cabin_vz: 0.1484
+max_buffer_stroke_mm: [194.48, 189.28, 193.37, 191.47]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 100824.0
+lander_mechanical_end_J: 38814.2
+buffer_crush_work_J: 38229.4
+soil_dissipated_J: 23681.8
+soil_mechanical_gain_J: -1315.9
+soil_damping_J: 5919.5
+soil_friction_J: 13876.2
+bond_breakage_J: 2231.9
+bond_break_contact_J: 58.5
+boundary_absorbed_J: 1712.8
+broken_bonds: 1142
+max_particle_overlap_ratio_sampled: 0.503
+ledger_E0_J: 57512.9
+ledger_E1_J: 79.8
+ledger_E2_J: -3835.8
+ledger_E3_J: 38229.4
+ledger_E4_J: 23780.4
+ledger_E4_measured_J: 23906.6
+structure_strain_J: 79.79
+structure_kinetic_J: 661.13
+structure_damping_J: 0.00
+structure_frame_work_J: 740.85
+peak_structure_strain_J: 1234.43
+time_of_peak_structure_strain_s: 0.07711
+final_ledger_closure: -2.194e-03
+max_ledger_closure: 2.900e-03
+final_closure: 1.209e-04
+max_closure: 1.597e-04
+steps: 4258
+wall_s: 21.4
+bed_wall_s: 1.1
+stopped: no (ran to the end)

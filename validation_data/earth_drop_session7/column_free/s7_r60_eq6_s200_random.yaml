@@ -1,0 +1,87 @@
+backend: cuda-double (NVIDIA H100 80GB HBM3, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: bonded
+rolling_friction: 0
+rolling_model: constant_torque
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+grain: sphere
+placement: random
+particles: 93052
+radius_mm: 60.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.4002
+bulk_density: 821.7
+coordination: 5.085
+stage1_stroke_m: 0.200
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 260831
+absorbing: true
+fidelity: rigid_with_buffers
+time_step_s: 7.82999e-05
+step_fraction: 0.0500
+first_contact_s: 0.00415
+peak_leg_force_kN: 210.762
+peak_leg_force_time_s: 0.05739
+peak_leg_fz_kN: [87.531, 88.856, 76.940, 210.729]
+peak_total_force_kN: 431.702
+strut_contacts: true
+peak_strut_force_kN: [0.000, 0.000, 0.000, 0.000]
+peak_total_strut_force_kN: 0.000
+max_strut_contact_count: 0
+peak_buffer_force_kN: [100.522, 50.000, 50.000, 521.775]
+max_pad_penetration_mm: [116.79, 100.44, 93.08, 155.03]
+mean_max_pad_penetration_mm: 116.34
+final_mean_pad_penetration_mm: -9.31
+max_com_descent_mm: 274.38
+time_of_max_com_descent_s: 0.08026
+final_com_descent_mm: 107.75
+landing_time_s: 0.07619
+final_cabin_vz: 0.2971
+max_buffer_stroke_mm: [201.05, 140.20, 179.86, 201.45]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 101247.0
+lander_mechanical_end_J: 40020.9
+buffer_crush_work_J: 35902.7
+soil_dissipated_J: 25130.7
+soil_mechanical_gain_J: -1156.6
+soil_damping_J: 6697.3
+soil_friction_J: 14254.5
+bond_breakage_J: 2269.5
+bond_break_contact_J: 56.8
+boundary_absorbed_J: 1966.1
+broken_bonds: 545
+max_particle_overlap_ratio_sampled: 0.332
+ledger_E0_J: 57512.9
+ledger_E1_J: 0.0
+ledger_E2_J: -3713.3
+ledger_E3_J: 35902.7
+ledger_E4_J: 25323.5
+ledger_E4_measured_J: 25325.3
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: -3.239e-05
+max_ledger_closure: 2.270e-04
+final_closure: 1.798e-06
+max_closure: 1.260e-05
+steps: 3193
+wall_s: 6.4
+bed_wall_s: 1.9
+stopped: no (ran to the end)
