@@ -56,6 +56,10 @@ lander:
   clearance: 0.005
   footpad_material: steel
   soil_contact: {friction: 0.3, restitution: 0.1}
+  # physics.md's 100 + 100 mm split. The test's own report (80 kN at most, 90 mm, second stage
+  # idle) needs a first stage of at least 0.18 m (docs/validation.md, "Session 7: the first stage
+  # the test needs"); the report's best rows use one 50 kN stage of 0.2 m:
+  #   stages: [{crush_force: 50.0e3, crush_length: 0.2}]
   buffer:
     stages:
       - {crush_force: 50.0e3, crush_length: 0.1}
