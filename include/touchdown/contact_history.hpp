@@ -11,6 +11,7 @@
 /// sphere-plane contacts only: triangle-mesh and capsule contacts are not kept.
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "touchdown/core/vec3.hpp"
@@ -40,6 +41,8 @@ struct ContactHistory {
   std::int64_t force_first = 0;
   std::vector<Vec3> force;
   std::vector<Vec3> torque;
+  /// Where it came from ("FILE, frame K"), for the backend's refusals; may be empty.
+  std::string source;
 };
 
 }  // namespace touchdown
