@@ -44,6 +44,7 @@ std::optional<ContactHistory> CpuDemSimulation::read_contact_history() const {
 void CpuDemSimulation::restore_contact_history(const ContactHistory& h, bool with_forces) {
   const auto n = static_cast<std::int64_t>(position_.size());
   const bool rolling = rolling_history_enabled_;
+  const std::string from = h.source.empty() ? std::string() : " (from " + h.source + ")";
   const auto no_rolling = [&](Vec3 m, const std::string& key) {
     if (!rolling && !is_zero(m)) {
       throw InvalidSceneError(fmt::format(
@@ -54,7 +55,7 @@ void CpuDemSimulation::restore_contact_history(const ContactHistory& h, bool wit
   };
   for (std::size_t k = 0; k < h.pairs.size(); ++k) {
     const ContactHistory::Pair& c = h.pairs[k];
-    const std::string key = fmt::format("contact_history.pairs[{}]", k);
+    const std::string key = fmt::format("contact_history.pairs[{}]{}", k, from);
     if (!(c.particle_i >= 0 && c.particle_i < c.particle_j && c.particle_j < n)) {
       throw InvalidSceneError(fmt::format("{} = ({}, {}) is not a pair i < j of the {} particles",
                                           key, c.particle_i, c.particle_j, n));
@@ -71,12 +72,20 @@ void CpuDemSimulation::restore_contact_history(const ContactHistory& h, bool wit
           "so they cannot be in contact; the history does not belong to these particles",
           key, c.particle_i, c.particle_j));
     }
+    // After the set-up evaluation (same positions as the run at step N, bit for bit): a pair
+    // that carried state then touches now.
+    if (with_forces && !(contributions_[static_cast<std::size_t>(found)].overlap > 0.0)) {
+      throw InvalidSceneError(fmt::format(
+          "{} = ({}, {}): the particles do not touch here, so the history does not belong to "
+          "these particles",
+          key, c.particle_i, c.particle_j));
+    }
     pairs_.history[static_cast<std::size_t>(found)] = c.tangential_displacement;
     if (rolling) pairs_.rolling_history[static_cast<std::size_t>(found)] = c.rolling_torque;
   }
   for (std::size_t k = 0; k < h.walls.size(); ++k) {
     const ContactHistory::Wall& c = h.walls[k];
-    const std::string key = fmt::format("contact_history.walls[{}]", k);
+    const std::string key = fmt::format("contact_history.walls[{}]{}", k, from);
     if (!(c.particle >= 0 && c.particle < n)) {
       throw InvalidSceneError(
           fmt::format("{}: particle {} is not one of the {} particles", key, c.particle, n));
@@ -97,14 +106,22 @@ void CpuDemSimulation::restore_contact_history(const ContactHistory& h, bool wit
           "history does not belong to this scene",
           key, c.particle, c.plane, planes_[static_cast<std::size_t>(c.plane)].name));
     }
+    // The set-up evaluation clears the spring of a plane contact that does not touch.
+    if (with_forces && !is_zero(c.tangential_displacement) &&
+        is_zero(walls_.history[static_cast<std::size_t>(found)])) {
+      throw InvalidSceneError(fmt::format(
+          "{}: particle {} does not touch planes[{}] (\"{}\") here, so the history does not "
+          "belong to this scene",
+          key, c.particle, c.plane, planes_[static_cast<std::size_t>(c.plane)].name));
+    }
     walls_.history[static_cast<std::size_t>(found)] = c.tangential_displacement;
     if (rolling) walls_.rolling_history[static_cast<std::size_t>(found)] = c.rolling_torque;
   }
   const auto count = static_cast<std::int64_t>(h.force.size());
   if (h.force_first < 0 || h.force_first + count > n || h.torque.size() != h.force.size()) {
     throw InvalidSceneError(fmt::format(
-        "contact_history: forces of particles {} .. {} ({} torques) for a scene of {} particles",
-        h.force_first, h.force_first + count - 1, h.torque.size(), n));
+        "contact_history{}: forces of particles {} .. {} ({} torques) for a scene of {} particles",
+        from, h.force_first, h.force_first + count - 1, h.torque.size(), n));
   }
   if (!with_forces) return;
   for (std::int64_t k = 0; k < count; ++k) {
