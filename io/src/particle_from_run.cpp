@@ -98,6 +98,80 @@ void restore_clumps(const RunFrame& loaded, const std::filesystem::path& file, s
       exact ? "with their exact body state" : "pose and motion only: the file has no body states"));
 }
 
+/// The frame's contact history into the scene (docs/scene-format.md#contact-history-in-frames):
+/// by default where the frame has one and the velocities are kept; indices shifted by the
+/// particles made before the entry, planes matched by name.
+void restore_contact_history(const RunFrame& loaded, const std::filesystem::path& file,
+                             std::int32_t first, bool keep_velocities,
+                             const std::optional<Value>& history_value, const Value& file_value,
+                             const Value& entry, SceneBuilder& builder) {
+  const bool has = loaded.contact_history.has_value();
+  const bool wanted = history_value ? history_value->as_bool() : has && keep_velocities;
+  if (!wanted) {
+    if (has) {
+      builder.out.notes.push_back(fmt::format(
+          "{}: the frame's contact history is not restored ({}): contacts start without "
+          "tangential springs or rolling torques",
+          entry.path(), keep_velocities ? "contact_history: false" : "the velocities are not kept"));
+    }
+    return;
+  }
+  if (!has) {
+    history_value->fail(fmt::format(
+        "frame {} of {} has no contact_history group (written before run files kept it, or by "
+        "a backend without it)",
+        loaded.index, file.string()));
+  }
+  if (!keep_velocities) {
+    history_value->fail(
+        "contact_history: true needs keep_velocities: true (the springs and the last step's "
+        "forces belong to the frame's motion)");
+  }
+  if (builder.out.scene.contact_history) {
+    history_value ? history_value->fail("only one from_run entry may restore a contact history")
+                  : file_value.fail(
+                        "only one from_run entry may restore a contact history (set "
+                        "contact_history: false on the others)");
+  }
+  const ContactHistory& in = *loaded.contact_history;
+  ContactHistory h;
+  h.source = in.source;
+  for (ContactHistory::Pair c : in.pairs) {
+    c.particle_i += first;
+    c.particle_j += first;
+    h.pairs.push_back(c);
+  }
+  // The frame's planes are the run's, by index; this scene's are matched by name.
+  std::vector<std::string> plane_names;
+  if (!in.walls.empty()) plane_names = read_run_info(file).plane_names;
+  for (std::size_t k = 0; k < in.walls.size(); ++k) {
+    ContactHistory::Wall c = in.walls[k];
+    const auto plane = static_cast<std::size_t>(c.plane);
+    if (plane >= plane_names.size()) {
+      file_value.fail(fmt::format("{}: contact_history/wall_plane[{}] = {}, but the run has {} "
+                                  "planes",
+                                  in.source, k, c.plane, plane_names.size()));
+    }
+    const auto it = builder.plane_index.find(plane_names[plane]);
+    if (it == builder.plane_index.end()) {
+      file_value.fail(fmt::format("{}: contact_history/wall_plane[{}] is the run's plane '{}', "
+                                  "which this scene does not define (planes are matched by name)",
+                                  in.source, k, plane_names[plane]));
+    }
+    c.particle += first;
+    c.plane = it->second;
+    h.walls.push_back(c);
+  }
+  // Matching by name may reorder the planes: the backend looks each contact up on its own.
+  h.force_first = first;
+  h.force = in.force;
+  h.torque = in.torque;
+  builder.out.notes.push_back(fmt::format(
+      "{}: contact history of {} pairs and {} plane contacts restored from {}", entry.path(),
+      h.pairs.size(), h.walls.size(), in.source));
+  builder.out.scene.contact_history = std::move(h);
+}
+
 }  // namespace
 
 void load_particles_from_run(const Value& entry, SceneBuilder& builder) {
@@ -112,6 +186,7 @@ void load_particles_from_run(const Value& entry, SceneBuilder& builder) {
   const std::optional<Value> bonds_value = m.optional("bonds");
   const bool with_bonds = bonds_value ? bonds_value->as_bool() : false;
   const std::optional<Value> clumps_value = m.optional("clumps");
+  const std::optional<Value> history_value = m.optional("contact_history");
   m.finish();
 
   RunFrame loaded;
@@ -158,6 +233,8 @@ void load_particles_from_run(const Value& entry, SceneBuilder& builder) {
         fmt::format("{}: clumps: false: the {} clumps' members are loose spheres", entry.path(),
                     loaded.clumps.bodies.size()));
   }
+  restore_contact_history(loaded, file, first, keep_velocities, history_value, file_value, entry,
+                          builder);
   if (!with_bonds) return;
   if (!loaded.has_bonds) {
     bonds_value->fail(fmt::format("frame {} of {} has no bonds (the run had none)", loaded.index,

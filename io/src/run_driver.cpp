@@ -173,7 +173,8 @@ RunResult run_scene(Backend& backend, const SceneFile& scene, RunWriter& writer,
   const auto write_frame = [&] {
     if (last_frame == step) return;
     writer.write_frame(backend.time(), backend.step_count(), backend.read_particles(),
-                       backend.read_bonds(), {}, clumps_now(backend, scene.scene.clumps));
+                       backend.read_bonds(), {}, clumps_now(backend, scene.scene.clumps),
+                       backend.read_contact_history());
     last_frame = step;
   };
   const auto write_row = [&] {

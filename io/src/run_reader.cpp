@@ -2,6 +2,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <utility>
 
 #include "hdf5_helpers.hpp"
 #include "touchdown/clump_pose.hpp"
@@ -350,6 +351,112 @@ void read_clumps(const H5::Group& frame, RunFrame& out) {
 
 }  // namespace
 
+/// The contact_history group of a frame (docs/scene-format.md#contact-history-in-frames),
+/// checked against the frame's particles: a field that disagrees is named
+/// (contact_history/FIELD[k]).
+void read_contact_history(const H5::Group& frame, RunFrame& out) {
+  if (!frame.nameExists("contact_history")) return;
+  H5::Group g = frame.openGroup("contact_history");
+  const std::int64_t layout = detail::get_int_attribute(g, "layout_version");
+  if (layout != contact_history_layout_version) {
+    throw OutputError(fmt::format("contact_history layout version {}; this touchdown reads {}",
+                                  layout, contact_history_layout_version));
+  }
+  const std::string group = "contact_history";
+  const auto pair_count = static_cast<std::size_t>(detail::get_int_attribute(g, "pair_count"));
+  const auto wall_count = static_cast<std::size_t>(detail::get_int_attribute(g, "wall_count"));
+  const std::size_t n = out.particles.size();
+  const auto d = H5::PredType::NATIVE_DOUBLE;
+  const auto i64 = H5::PredType::NATIVE_INT64;
+  const std::vector<std::int64_t> pairs = read_rows<std::int64_t>(g, "pairs", pair_count, 2, i64, group);
+  const std::vector<double> pair_xi =
+      read_rows<double>(g, "pair_tangential_displacement", pair_count, 3, d, group);
+  const std::vector<double> pair_m = read_rows<double>(g, "pair_rolling_torque", pair_count, 3, d, group);
+  const std::vector<std::int64_t> wall_particle =
+      read_rows<std::int64_t>(g, "wall_particle", wall_count, 1, i64, group);
+  const std::vector<std::int32_t> wall_plane =
+      read_rows<std::int32_t>(g, "wall_plane", wall_count, 1, H5::PredType::NATIVE_INT32, group);
+  const std::vector<double> wall_xi =
+      read_rows<double>(g, "wall_tangential_displacement", wall_count, 3, d, group);
+  const std::vector<double> wall_m = read_rows<double>(g, "wall_rolling_torque", wall_count, 3, d, group);
+  const std::vector<double> force = read_rows<double>(g, "particle_force", n, 3, d, group);
+  const std::vector<double> torque = read_rows<double>(g, "particle_torque", n, 3, d, group);
+  const auto vec = [](const std::vector<double>& v, std::size_t k) {
+    return Vec3{v[3 * k], v[3 * k + 1], v[3 * k + 2]};
+  };
+  const auto finite = [](Vec3 v) { return std::isfinite(v.x + v.y + v.z); };
+  ContactHistory h;
+  const auto count = static_cast<std::int64_t>(n);
+  for (std::size_t k = 0; k < pair_count; ++k) {
+    ContactHistory::Pair c{pairs[2 * k], pairs[2 * k + 1], vec(pair_xi, k), vec(pair_m, k)};
+    if (!(c.particle_i >= 0 && c.particle_i < c.particle_j && c.particle_j < count)) {
+      throw OutputError(fmt::format("contact_history/pairs[{}] = ({}, {}) is not a pair i < j of "
+                                    "the frame's {} particles",
+                                    k, c.particle_i, c.particle_j, count));
+    }
+    if (k > 0 && !(std::pair(h.pairs.back().particle_i, h.pairs.back().particle_j) <
+                   std::pair(c.particle_i, c.particle_j))) {
+      throw OutputError(
+          fmt::format("contact_history/pairs[{}] = ({}, {}) is not after pairs[{}] (ascending, "
+                      "each pair once)",
+                      k, c.particle_i, c.particle_j, k - 1));
+    }
+    if (!finite(c.tangential_displacement) || !finite(c.rolling_torque)) {
+      throw OutputError(fmt::format(
+          "contact_history/pair_tangential_displacement[{}] or pair_rolling_torque[{}] is not "
+          "finite",
+          k, k));
+    }
+    // A pair carries state only while it touches (the solver clears it otherwise), and the
+    // frame holds the positions of that step: the spheres must overlap, up to round-off in the
+    // distance (1e-12 of the radii sum). Centres farther than twice the sum may be a pair
+    // across a periodic boundary (the frame has no box): the backend refuses it there if it
+    // does not touch.
+    const auto i = static_cast<std::size_t>(c.particle_i);
+    const auto j = static_cast<std::size_t>(c.particle_j);
+    const double reach = out.particles.radius[i] + out.particles.radius[j];
+    const double distance = norm(out.particles.position[j] - out.particles.position[i]);
+    if (distance > reach * (1.0 + 1e-12) && distance < 2.0 * reach) {
+      throw OutputError(fmt::format(
+          "contact_history/pairs[{}] = ({}, {}): the particles do not touch in this frame "
+          "(centres {:.9g} m apart, radii sum {:.9g} m); the history does not belong to its "
+          "particles",
+          k, c.particle_i, c.particle_j, distance, reach));
+    }
+    h.pairs.push_back(c);
+  }
+  for (std::size_t k = 0; k < wall_count; ++k) {
+    ContactHistory::Wall c{wall_particle[k], wall_plane[k], vec(wall_xi, k), vec(wall_m, k)};
+    if (!(c.particle >= 0 && c.particle < count) || c.plane < 0) {
+      throw OutputError(fmt::format("contact_history/wall_particle[{}] = {} and wall_plane[{}] = "
+                                    "{}: not a particle of the frame's {} and a plane index",
+                                    k, c.particle, k, c.plane, count));
+    }
+    if (k > 0 && !(std::pair(h.walls.back().particle, h.walls.back().plane) <
+                   std::pair(c.particle, c.plane))) {
+      throw OutputError(fmt::format("contact_history/wall_particle[{}], wall_plane[{}] = ({}, {}) "
+                                    "is not after entry {} (ascending, each contact once)",
+                                    k, k, c.particle, c.plane, k - 1));
+    }
+    if (!finite(c.tangential_displacement) || !finite(c.rolling_torque)) {
+      throw OutputError(fmt::format(
+          "contact_history/wall_tangential_displacement[{}] or wall_rolling_torque[{}] is not "
+          "finite",
+          k, k));
+    }
+    h.walls.push_back(c);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    h.force.push_back(vec(force, i));
+    h.torque.push_back(vec(torque, i));
+    if (!finite(h.force.back()) || !finite(h.torque.back())) {
+      throw OutputError(
+          fmt::format("contact_history/particle_force[{}] or particle_torque[{}] is not finite", i, i));
+    }
+  }
+  out.contact_history = std::move(h);
+}
+
 RunFrame read_run_frame(const std::filesystem::path& path, std::int64_t index) {
   H5::H5File file = open_run(path);
   RunFrame frame;
@@ -381,6 +488,10 @@ RunFrame read_run_frame(const std::filesystem::path& path, std::int64_t index) {
       read_bonds(g, frame);
       read_meshes(g, frame);
       read_clumps(g, frame);
+      read_contact_history(g, frame);
+      if (frame.contact_history) {
+        frame.contact_history->source = fmt::format("{}, frame {}", path.string(), frame.index);
+      }
     } catch (const OutputError& e) {
       throw OutputError(fmt::format("{}: frame {}: {}", path.string(), frame.index, e.what()));
     }

@@ -119,6 +119,67 @@ void check_clumps(const ClumpSet& clumps, std::size_t particles) {
   }
 }
 
+/// Checks a frame's contact history before anything is written (a caller's bug).
+void check_contact_history(const std::optional<ContactHistory>& h, std::size_t particles) {
+  if (!h) return;
+  if (h->force_first != 0 || h->force.size() != particles || h->torque.size() != particles) {
+    throw OutputError(fmt::format(
+        "contact history: forces of {} and torques of {} particles from {} for a frame of {}",
+        h->force.size(), h->torque.size(), h->force_first, particles));
+  }
+  const auto n = static_cast<std::int64_t>(particles);
+  for (const ContactHistory::Pair& c : h->pairs) {
+    if (!(c.particle_i >= 0 && c.particle_i < c.particle_j && c.particle_j < n)) {
+      throw OutputError(fmt::format("contact history: pair ({}, {}) in a frame of {} particles",
+                                    c.particle_i, c.particle_j, n));
+    }
+  }
+  for (const ContactHistory::Wall& c : h->walls) {
+    if (!(c.particle >= 0 && c.particle < n && c.plane >= 0)) {
+      throw OutputError(fmt::format("contact history: particle {} and plane {} in a frame of {} "
+                                    "particles",
+                                    c.particle, c.plane, n));
+    }
+  }
+}
+
+/// The contact_history group (docs/scene-format.md#contact-history-in-frames).
+void write_contact_history(H5::Group& frame, const ContactHistory& h) {
+  H5::Group g = frame.createGroup("contact_history");
+  set_attribute(g, "layout_version", std::int64_t{contact_history_layout_version});
+  set_attribute(g, "pair_count", static_cast<std::int64_t>(h.pairs.size()));
+  set_attribute(g, "wall_count", static_cast<std::int64_t>(h.walls.size()));
+  std::vector<std::int64_t> pairs;
+  std::vector<Vec3> pair_xi, pair_m, wall_xi, wall_m;
+  for (const ContactHistory::Pair& c : h.pairs) {
+    pairs.push_back(c.particle_i);
+    pairs.push_back(c.particle_j);
+    pair_xi.push_back(c.tangential_displacement);
+    pair_m.push_back(c.rolling_torque);
+  }
+  std::vector<std::int64_t> wall_particle;
+  std::vector<std::int32_t> wall_plane;
+  for (const ContactHistory::Wall& c : h.walls) {
+    wall_particle.push_back(c.particle);
+    wall_plane.push_back(c.plane);
+    wall_xi.push_back(c.tangential_displacement);
+    wall_m.push_back(c.rolling_torque);
+  }
+  {
+    const hsize_t dims[2] = {h.pairs.size(), 2};
+    H5::DataSet d = g.createDataSet("pairs", H5::PredType::NATIVE_INT64, H5::DataSpace(2, dims));
+    if (!pairs.empty()) d.write(pairs.data(), H5::PredType::NATIVE_INT64);
+  }
+  detail::write_vec3_dataset(g, "pair_tangential_displacement", pair_xi);
+  detail::write_vec3_dataset(g, "pair_rolling_torque", pair_m);
+  detail::write_vector_dataset(g, "wall_particle", wall_particle, H5::PredType::NATIVE_INT64);
+  detail::write_vector_dataset(g, "wall_plane", wall_plane, H5::PredType::NATIVE_INT32);
+  detail::write_vec3_dataset(g, "wall_tangential_displacement", wall_xi);
+  detail::write_vec3_dataset(g, "wall_rolling_torque", wall_m);
+  detail::write_vec3_dataset(g, "particle_force", h.force);
+  detail::write_vec3_dataset(g, "particle_torque", h.torque);
+}
+
 /// The clumps group of a frame (docs/scene-format.md#clumps-in-frames): the templates, each
 /// clump's record and, where the backend gives it, its exact body state, and the member-to-clump
 /// map: what a restart needs to continue bitwise.
@@ -405,8 +466,16 @@ void RunWriter::write_frame(double time, std::int64_t step, const ParticleSnapsh
 void RunWriter::write_frame(double time, std::int64_t step, const ParticleSnapshot& snapshot,
                             const std::vector<BondSnapshot>& bonds,
                             const std::vector<FrameMesh>& meshes, const ClumpSet& clumps) {
+  write_frame(time, step, snapshot, bonds, meshes, clumps, std::nullopt);
+}
+
+void RunWriter::write_frame(double time, std::int64_t step, const ParticleSnapshot& snapshot,
+                            const std::vector<BondSnapshot>& bonds,
+                            const std::vector<FrameMesh>& meshes, const ClumpSet& clumps,
+                            const std::optional<ContactHistory>& contact_history) {
   const ParticleArrays& p = snapshot.particles;
   check_clumps(clumps, p.size());
+  check_contact_history(contact_history, p.size());
   std::size_t intact_bonds = 0;
   std::vector<detail::XdmfMesh> xdmf_meshes;
   const std::vector<std::string> mesh_names = check_meshes(meshes);
@@ -430,6 +499,7 @@ void RunWriter::write_frame(double time, std::int64_t step, const ParticleSnapsh
     if (!bonds.empty()) intact_bonds = write_bonds(g, bonds);
     if (!meshes.empty()) xdmf_meshes = write_meshes(g, meshes, mesh_names);
     if (!clumps.bodies.empty()) write_clumps(g, clumps, p.size());
+    if (contact_history) write_contact_history(g, *contact_history);
     // The count moves only once the frame is complete, so readers never see half a frame.
     ++impl_->frame_count;
     set_attribute(impl_->frames, "count", impl_->frame_count);

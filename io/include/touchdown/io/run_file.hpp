@@ -30,6 +30,13 @@
 ///                               (centre_of_mass, body_orientation, centre_velocity,
 ///                               angular_momentum), and member_clump (N, int32, -1 free): what
 ///                               a restart restores (docs/scene-format.md#clumps-in-frames)
+///         contact_history/      (runs on the CPU reference) attrs layout_version, pair_count,
+///                               wall_count; the contacts that carry state, ascending:
+///           pairs (P x 2, int64)  pair_tangential_displacement (P x 3, m)
+///           pair_rolling_torque (P x 3, N m, on i)  wall_particle (W, int64)  wall_plane (W,
+///           int32)  wall_tangential_displacement (W x 3)  wall_rolling_torque (W x 3)
+///           particle_force (N x 3, N)  particle_torque (N x 3, N m)   (the last step's, with
+///                               which a restart kicks; docs/scene-format.md#contact-history-in-frames)
 ///         meshes/               (landings only) surface meshes and beam lines at the frame's
 ///                               instant, with von Mises stress where a structure carries it
 ///                               (layout: touchdown/io/frame_meshes.hpp)
@@ -43,6 +50,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -57,6 +65,8 @@ inline constexpr int run_file_format_version = 1;
 /// The layout of a frame's clumps group (its own version, like the meshes group's: files without
 /// clumps are unchanged and the run file's format_version stays 1).
 inline constexpr int clumps_layout_version = 1;
+/// The layout of a frame's contact_history group (its own version: format_version stays 1).
+inline constexpr int contact_history_layout_version = 1;
 
 /// What the run file records about how it was made.
 struct RunMetadata {
@@ -118,6 +128,12 @@ class RunWriter {
   void write_frame(double time, std::int64_t step, const ParticleSnapshot& snapshot,
                    const std::vector<BondSnapshot>& bonds, const std::vector<FrameMesh>& meshes,
                    const ClumpSet& clumps);
+  /// The same with the contacts' state (Backend::read_contact_history: every particle's force and
+  /// torque of the last step given): a contact_history group; none: no group. Throws
+  /// OutputError for forces of another count than the frame's particles or a pair out of range.
+  void write_frame(double time, std::int64_t step, const ParticleSnapshot& snapshot,
+                   const std::vector<BondSnapshot>& bonds, const std::vector<FrameMesh>& meshes,
+                   const ClumpSet& clumps, const std::optional<ContactHistory>& contact_history);
   /// Appends one time-history row (one value per column, in column order), to HDF5 and CSV.
   void append_history(const std::vector<double>& row);
   /// Records how the run ended ("completed", "interrupted", "blew_up", "failed") and closes.
@@ -163,6 +179,9 @@ struct RunFrame {
   /// with their body_state where the file has them (has_body_states).
   ClumpSet clumps;
   std::vector<std::int32_t> member_clump;  ///< per particle: its clump, -1 for a free sphere
+  /// The frame's contact_history group (none in files written before run files kept it, and
+  /// from backends without it), indices of the frame, `source` "FILE, frame K".
+  std::optional<ContactHistory> contact_history;
 };
 
 /// Reads frame `index` of a run file (negative: from the end, -1 = last). Throws OutputError
