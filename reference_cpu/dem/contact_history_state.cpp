@@ -3,6 +3,8 @@
 // frames").
 #include <fmt/core.h>
 
+#include <algorithm>
+
 #include "cpu_dem_simulation.hpp"
 
 namespace touchdown::reference_cpu {
@@ -53,6 +55,28 @@ void CpuDemSimulation::restore_contact_history(const ContactHistory& h, bool wit
           key, m.x, m.y, m.z));
     }
   };
+  // After the set-up evaluation the state of step N is the records and zero elsewhere: the
+  // set-up may have given a spring to a contact that had none (its Coulomb cap from full-step
+  // damping), so every spring is cleared first. The plane contacts' touch check needs the set-up's
+  // springs, so it is taken before.
+  std::vector<bool> plane_contact_cleared;
+  if (with_forces) {
+    plane_contact_cleared.resize(h.walls.size());
+    for (std::size_t k = 0; k < h.walls.size(); ++k) {
+      const ContactHistory::Wall& c = h.walls[k];
+      if (!(c.particle >= 0 && c.particle < n)) continue;  // refused below
+      const auto i = static_cast<std::size_t>(c.particle);
+      for (std::int32_t w = walls_.row_start[i]; w < walls_.row_start[i + 1]; ++w) {
+        if (walls_.plane[static_cast<std::size_t>(w)] == c.plane) {
+          plane_contact_cleared[k] = is_zero(walls_.history[static_cast<std::size_t>(w)]);
+        }
+      }
+    }
+    std::fill(pairs_.history.begin(), pairs_.history.end(), Vec3{});
+    std::fill(pairs_.rolling_history.begin(), pairs_.rolling_history.end(), Vec3{});
+    std::fill(walls_.history.begin(), walls_.history.end(), Vec3{});
+    std::fill(walls_.rolling_history.begin(), walls_.rolling_history.end(), Vec3{});
+  }
   for (std::size_t k = 0; k < h.pairs.size(); ++k) {
     const ContactHistory::Pair& c = h.pairs[k];
     const std::string key = fmt::format("contact_history.pairs[{}]{}", k, from);
@@ -107,8 +131,7 @@ void CpuDemSimulation::restore_contact_history(const ContactHistory& h, bool wit
           key, c.particle, c.plane, planes_[static_cast<std::size_t>(c.plane)].name));
     }
     // The set-up evaluation clears the spring of a plane contact that does not touch.
-    if (with_forces && !is_zero(c.tangential_displacement) &&
-        is_zero(walls_.history[static_cast<std::size_t>(found)])) {
+    if (with_forces && !is_zero(c.tangential_displacement) && plane_contact_cleared[k]) {
       throw InvalidSceneError(fmt::format(
           "{}: particle {} does not touch planes[{}] (\"{}\") here, so the history does not "
           "belong to this scene",
