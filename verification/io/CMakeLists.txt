@@ -48,3 +48,9 @@ if(TARGET touchdown_regolith)
   touchdown_add_test(NAME io_clump_restart_test SOURCES clump_restart_test.cpp
                      LIBS touchdown_io touchdown_backends touchdown_regolith fmt::fmt)
 endif()
+
+# Contact history in run files: frictional and rolling-law beds restart bitwise (CPU reference).
+if(TARGET touchdown_backends)
+  touchdown_add_test(NAME io_contact_history_restart_test SOURCES contact_history_restart_test.cpp
+                     LIBS touchdown_io touchdown_backends fmt::fmt)
+endif()
