@@ -49,10 +49,10 @@ void CpuDemSimulation::restore_contact_history(const ContactHistory& h, bool wit
   const std::string from = h.source.empty() ? std::string() : " (from " + h.source + ")";
   const auto no_rolling = [&](Vec3 m, const std::string& key) {
     if (!rolling && !is_zero(m)) {
-      throw InvalidSceneError(fmt::format(
-          "{} = ({}, {}, {}) is not zero, but no pair of this scene uses rolling_model "
-          "elastic_plastic (the run that wrote it did)",
-          key, m.x, m.y, m.z));
+      throw InvalidSceneError(
+          fmt::format("{} = ({}, {}, {}) is not zero, but no pair of this scene uses rolling_model "
+                      "elastic_plastic (the run that wrote it did)",
+                      key, m.x, m.y, m.z));
     }
   };
   // After the set-up evaluation the state of step N is the records and zero elsewhere: the

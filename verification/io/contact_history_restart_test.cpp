@@ -180,10 +180,11 @@ RestartOutcome restart_bed(bool rolling, const std::string& name) {
     wall_springs += !is_zero(c.tangential_displacement);
     rolling_torques += !is_zero(c.rolling_torque);
   }
-  fmt::print("{}: frame at step {} holds {} pair and {} plane contacts ({} and {} with a spring, "
-             "{} rolling torques)\n",
-             name, frame.step, h.pairs.size(), h.walls.size(), pair_springs, wall_springs,
-             rolling_torques);
+  fmt::print(
+      "{}: frame at step {} holds {} pair and {} plane contacts ({} and {} with a spring, "
+      "{} rolling torques)\n",
+      name, frame.step, h.pairs.size(), h.walls.size(), pair_springs, wall_springs,
+      rolling_torques);
   EXPECT_GT(pair_springs, 20u);
   EXPECT_GT(wall_springs, 5u);
   if (rolling) {
@@ -208,18 +209,17 @@ RestartOutcome restart_bed(bool rolling, const std::string& name) {
     EXPECT_EQ(ha.walls.size(), hb.walls.size());
     int states = 0;
     for (std::size_t k = 0; k < std::min(ha.pairs.size(), hb.pairs.size()); ++k) {
-      states += ha.pairs[k].particle_i != hb.pairs[k].particle_i ||
-                ha.pairs[k].particle_j != hb.pairs[k].particle_j ||
-                !same_bits(ha.pairs[k].tangential_displacement,
-                           hb.pairs[k].tangential_displacement) ||
-                !same_bits(ha.pairs[k].rolling_torque, hb.pairs[k].rolling_torque);
+      states +=
+          ha.pairs[k].particle_i != hb.pairs[k].particle_i ||
+          ha.pairs[k].particle_j != hb.pairs[k].particle_j ||
+          !same_bits(ha.pairs[k].tangential_displacement, hb.pairs[k].tangential_displacement) ||
+          !same_bits(ha.pairs[k].rolling_torque, hb.pairs[k].rolling_torque);
     }
     for (std::size_t k = 0; k < std::min(ha.walls.size(), hb.walls.size()); ++k) {
-      states += ha.walls[k].particle != hb.walls[k].particle ||
-                ha.walls[k].plane != hb.walls[k].plane ||
-                !same_bits(ha.walls[k].tangential_displacement,
-                           hb.walls[k].tangential_displacement) ||
-                !same_bits(ha.walls[k].rolling_torque, hb.walls[k].rolling_torque);
+      states +=
+          ha.walls[k].particle != hb.walls[k].particle || ha.walls[k].plane != hb.walls[k].plane ||
+          !same_bits(ha.walls[k].tangential_displacement, hb.walls[k].tangential_displacement) ||
+          !same_bits(ha.walls[k].rolling_torque, hb.walls[k].rolling_torque);
     }
     for (std::size_t k = 0; k < ha.force.size() && k < hb.force.size(); ++k) {
       states += !same_bits(ha.force[k], hb.force[k]) || !same_bits(ha.torque[k], hb.torque[k]);
@@ -239,10 +239,11 @@ RestartOutcome restart_bed(bool rolling, const std::string& name) {
   const auto without = make_backend(BackendKind::cpu, control.scene, one_thread());
   without->advance(kStepsAfter);
   out.differing_without_history = differing(*whole, *without);
-  fmt::print("{}: after {} more steps, {} of {} particles differ in any bit with the history, {} "
-             "without\n",
-             name, kStepsAfter, out.differing_with_history, frame.particles.size(),
-             out.differing_without_history);
+  fmt::print(
+      "{}: after {} more steps, {} of {} particles differ in any bit with the history, {} "
+      "without\n",
+      name, kStepsAfter, out.differing_with_history, frame.particles.size(),
+      out.differing_without_history);
   return out;
 }
 
@@ -316,7 +317,8 @@ TEST(ContactHistoryRestart, AHistoryThatDoesNotBelongToTheParticlesIsRefused) {
   const std::string time = "{step: 1.0e-5, end: 1.0e-4}";
   {
     const fs::path file = write("good", good);
-    const SceneFile loaded = load_scene_text(restart_scene(false, file, "", time), folder / "g.yaml");
+    const SceneFile loaded =
+        load_scene_text(restart_scene(false, file, "", time), folder / "g.yaml");
     ASSERT_TRUE(loaded.scene.contact_history.has_value());
     EXPECT_EQ(loaded.scene.contact_history->pairs.size(), 1u);
     EXPECT_EQ(loaded.scene.contact_history->walls.size(), 1u);
@@ -347,13 +349,12 @@ TEST(ContactHistoryRestart, AHistoryThatDoesNotBelongToTheParticlesIsRefused) {
     // The history restored onto particles moved off the floor: the backend refuses the plane
     // contact, naming contact_history.walls[0] and the file and frame.
     const fs::path file = write("moved", good);
-    const SceneFile moved = load_scene_text(
-        fmt::format(R"({}particles:
+    const SceneFile moved = load_scene_text(fmt::format(R"({}particles:
   - from_run: {{file: {}, keep_velocities: true, translate: [0, 0, 0.001]}}
 time: {}
 )",
-                    materials(false), file.string(), time),
-        folder / "m.yaml");
+                                                        materials(false), file.string(), time),
+                                            folder / "m.yaml");
     try {
       make_backend(BackendKind::cpu, moved.scene, one_thread());
       ADD_FAILURE() << "a plane contact that does not touch was accepted";
@@ -368,7 +369,8 @@ time: {}
     ContactHistory bad = good;
     bad.pairs[0].rolling_torque = {0, 1e-9, 0};
     const fs::path file = write("rolling", bad);
-    const SceneFile loaded = load_scene_text(restart_scene(false, file, "", time), folder / "r.yaml");
+    const SceneFile loaded =
+        load_scene_text(restart_scene(false, file, "", time), folder / "r.yaml");
     try {
       make_backend(BackendKind::cpu, loaded.scene, one_thread());
       ADD_FAILURE() << "a rolling torque without the rolling law was accepted";
