@@ -83,7 +83,8 @@ struct BedSpec {
   /// Random placement: the grains' bounding spheres fill this fraction of the volume their
   /// centres can reach, in (0, 0.3]. 0.25 is well below random sequential addition's jamming
   /// limit (0.38 for equal spheres), so a free position is found in a few draws; the lattice
-  /// fills about 0.34 of its box with the same measure.
+  /// fills 0.30 (the calibration's radii, 40.5-49.5 mm) to 0.39 (equal spheres) of its
+  /// box with the same measure.
   double placement_solid_fraction = 0.25;
   /// Random placement: gap kept between bounding spheres and from the walls, in r_max B (the
   /// grains start apart, as on the lattice).
