@@ -20,6 +20,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "../io/run_to_file.hpp"
 #include "bonded_blocks_scene.hpp"
 #include "touchdown/backend.hpp"
 #include "touchdown/errors.hpp"
@@ -31,6 +32,7 @@ namespace touchdown::verification {
 namespace {
 
 namespace fs = std::filesystem;
+using io::test::run_to_file;
 
 /// A fresh folder under the working directory, removed when the test program ends.
 fs::path fresh_folder(const std::string& name) {
@@ -52,26 +54,6 @@ fs::path fresh_folder(const std::string& name) {
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 bool same_bits(Vec3 a, Vec3 b) {
   return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
-}
-
-/// Runs `scene` through the run loop (writing STEM.h5 in `folder`) and returns the run file.
-fs::path run_to_file(const io::SceneFile& scene, const fs::path& folder, const std::string& stem) {
-  BackendOptions options;
-  options.threads = 1;
-  const auto backend = make_backend(BackendKind::cpu, scene.scene, options);
-  io::RunMetadata metadata;
-  metadata.scene_text = scene.text;
-  metadata.backend = backend->name();
-  metadata.precision = "double";
-  metadata.threads = 1;
-  metadata.time_step = scene.scene.time.step;
-  metadata.end_time = scene.scene.time.end_time;
-  for (const Material& m : scene.scene.materials) metadata.material_names.push_back(m.name);
-  const io::RunPaths paths = io::run_paths(folder, stem);
-  io::RunWriter writer(paths, metadata, scene.output.fields, io::history_columns(scene));
-  const io::RunResult result = io::run_scene(*backend, scene, writer, nullptr, [] { return 0; });
-  EXPECT_EQ(result.end, io::RunEnd::completed);
-  return paths.hdf5;
 }
 
 std::string restart_scene_yaml(const BondedBlocksOptions& o, const fs::path& run_file,

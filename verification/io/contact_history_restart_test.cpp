@@ -24,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "run_to_file.hpp"
 #include "touchdown/backend.hpp"
 #include "touchdown/errors.hpp"
 #include "touchdown/io/run_driver.hpp"
@@ -104,25 +105,6 @@ BackendOptions one_thread() {
   BackendOptions options;
   options.threads = 1;
   return options;
-}
-
-/// Runs `scene` through the run loop into FOLDER/STEM.h5 (frames at 0, the middle and the end).
-fs::path run_to_file(const SceneFile& scene, const fs::path& folder, const std::string& stem) {
-  const auto backend = make_backend(BackendKind::cpu, scene.scene, one_thread());
-  RunMetadata metadata;
-  metadata.scene_text = scene.text;
-  metadata.backend = backend->name();
-  metadata.precision = "double";
-  metadata.threads = 1;
-  metadata.time_step = scene.scene.time.step;
-  metadata.end_time = scene.scene.time.end_time;
-  for (const Material& m : scene.scene.materials) metadata.material_names.push_back(m.name);
-  for (const Plane& p : scene.scene.planes) metadata.plane_names.push_back(p.name);
-  const RunPaths paths = run_paths(folder, stem);
-  RunWriter writer(paths, metadata, scene.output.fields, history_columns(scene));
-  const RunResult result = run_scene(*backend, scene, writer, nullptr, [] { return 0; });
-  EXPECT_EQ(result.end, RunEnd::completed);
-  return paths.hdf5;
 }
 
 /// The time step: 0.2 of the bed's Rayleigh step, written with 17 digits for every scene.
