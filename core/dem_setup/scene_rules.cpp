@@ -167,15 +167,4 @@ void validate_clumps(Scene& scene) {
   }
 }
 
-/// The CUDA backend's clump kernel books its members' contact powers but not the absorbing
-/// planes' (their dashpot and static-reaction powers would be lost from the ledger), and sets the
-/// planes up from the members' own sphere masses (a clump's overlap counted twice in the bulk
-/// density): refused there until it does; the CPU reference runs the combination.
-void refuse_clumps_with_absorbing_planes(const Scene& scene, const std::string& backend) {
-  if (scene.clumps.bodies.empty() || scene.absorbing_boundary.planes.empty()) return;
-  reject(fmt::format("clumps: {} clumps with absorbing planes (absorbing_boundary.planes): the {} "
-                     "runs clumps only without them; the CPU reference runs both",
-                     scene.clumps.bodies.size(), backend));
-}
-
 }  // namespace touchdown::dem_setup

@@ -148,6 +148,13 @@ TD_HOST_DEVICE TD_INLINE void step_clump(const KernelArguments<Real>& a, std::ui
     double normal_damping_rate = 0.0;
     double tangential_rate = 0.0;
     double rolling_rate = 0.0;
+    // Absorbing planes (at rest): the members' dashpot power is dissipated, their static
+    // reactions' is work by the walls, as for a free sphere (step_particle) and as the
+    // reference's kick_clumps books them. Without absorbing planes both stay 0 (one test per
+    // clump, outside the members' loop).
+    const bool absorbing = c.absorbing.entry_count != 0u;
+    double boundary_damping_rate = 0.0;
+    double boundary_wall_power = 0.0;
     for (std::int32_t m = 0; m < body.count; ++m) {
       const auto i = static_cast<std::uint32_t>(body.first + m);
       const Vec3 v = body.velocity + cross(w, clumps.arm[i]);
@@ -155,6 +162,10 @@ TD_HOST_DEVICE TD_INLINE void step_clump(const KernelArguments<Real>& a, std::ui
       normal_damping_rate -= dot(loads.damping_force, v);
       tangential_rate -= dot(loads.tangential_force, v) + dot(loads.tangential_torque, w);
       rolling_rate -= dot(loads.rolling_torque, w);
+      if (absorbing) {
+        boundary_damping_rate -= dot(loads.boundary_dashpot, v);
+        boundary_wall_power += dot(loads.boundary_reaction, v);
+      }
       if constexpr (kMode != StepMode::fused) {
         const std::uint32_t k = list.sorted_of_identity[i];
         out.velocity[k] = to_real4<Real>(v);
@@ -169,6 +180,8 @@ TD_HOST_DEVICE TD_INLINE void step_clump(const KernelArguments<Real>& a, std::ui
       t.accumulated[kNormalDampingRateSum] = normal_damping_rate;
       t.accumulated[kTangentialRateSum] = tangential_rate;
       t.accumulated[kRollingRateSum] = rolling_rate;
+      t.accumulated[kWallPowerSum] = boundary_wall_power;
+      t.accumulated[kBoundaryDampingRateSum] = boundary_damping_rate;
     }
     if constexpr (kMode != StepMode::fused) {
       // The reference's energies(): rotational energy with the full tensor, sum_k L_k^2 / (2 I_k)
@@ -182,6 +195,8 @@ TD_HOST_DEVICE TD_INLINE void step_clump(const KernelArguments<Real>& a, std::ui
       t.instant[kNormalDampingRate] = normal_damping_rate;
       t.instant[kTangentialRate] = tangential_rate;
       t.instant[kRollingRate] = rolling_rate;
+      t.instant[kWallPower] = boundary_wall_power;
+      t.instant[kBoundaryDampingRate] = boundary_damping_rate;
     }
   }
   if constexpr (kMode == StepMode::drift || kMode == StepMode::fused) {

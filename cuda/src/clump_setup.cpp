@@ -88,6 +88,23 @@ HostClumps make_host_clumps(const Scene& scene) {
   return out;
 }
 
+std::vector<double> clump_mass_shares(const HostClumps& clumps, const std::vector<double>& masses,
+                                      const std::vector<double>& radius) {
+  std::vector<double> out = masses;
+  for (const DeviceClumpBody& body : clumps.bodies) {
+    double sum = 0.0;
+    for (std::int32_t k = 0; k < body.count; ++k) {
+      const double r = radius[static_cast<std::size_t>(body.first + k)];
+      sum += r * r * r;
+    }
+    for (std::int32_t k = 0; k < body.count; ++k) {
+      const auto i = static_cast<std::size_t>(body.first + k);
+      out[i] = body.mass * (radius[i] * radius[i] * radius[i] / sum);
+    }
+  }
+  return out;
+}
+
 PlacedMember place_member(const DeviceClumpBody& body, const Vec3& body_offset) {
   const ClumpMatrix r = clump_rotation(quaternion_of(body));
   const Vec3 w = clump_angular_velocity(r, body.inverse_moments, body.angular_momentum);

@@ -329,9 +329,14 @@ Engine<Real>::Engine(const Scene& input, const BackendOptions& options, const Cu
         scene.materials[static_cast<std::size_t>(scene.particles.material[i])].density;
     masses[i] = density * (4.0 / 3.0) * M_PI * r * r * r;
   }
+  // Clumps (the reference's set_up_clumps; their members below). Made here because the absorbing
+  // planes' bulk density counts a clump once, from its mass.
+  clumps_ = make_host_clumps(scene);
   {
     const HostBonds bonds = make_host_bonds(scene, masses, c);
-    const HostAbsorbing absorbing = make_host_absorbing(scene, masses, pair_table_, bonds);
+    const HostAbsorbing absorbing = make_host_absorbing(
+        scene, clumps_.empty() ? masses : clump_mass_shares(clumps_, masses, scene.particles.radius),
+        pair_table_, bonds);
     upload_bonds(bonds);
     upload_absorbing(absorbing);
   }
@@ -360,7 +365,6 @@ Engine<Real>::Engine(const Scene& input, const BackendOptions& options, const Cu
   // Clumps (the reference's set_up_clumps): members carry their clump's mass, 1 / mass and the
   // first inverse principal moment (the contacts' effective mass, the stable-step estimate), and
   // start at the rigid placement of their clump.
-  clumps_ = make_host_clumps(scene);
   for (const DeviceClumpBody& body : clumps_.bodies) {
     for (std::int32_t m = 0; m < body.count; ++m) {
       const auto i = static_cast<std::size_t>(body.first + m);

@@ -299,6 +299,8 @@ struct DeviceMemberLoads {
   Vec3 tangential_force;
   Vec3 tangential_torque;
   Vec3 rolling_torque;
+  Vec3 boundary_dashpot;   ///< absorbing planes' dashpot forces on the member (in `force`), N
+  Vec3 boundary_reaction;  ///< absorbing planes' static reactions F_0 on it (in `force`), N
 };
 
 /// The clumps (all null and 0 without them). The per-particle arrays are indexed by identity, so

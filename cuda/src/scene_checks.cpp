@@ -207,7 +207,6 @@ Scene checked_scene(const Scene& input) {
   check_periodic_box(scene, effective_skin(scene));
   check_planes(scene);
   dem_setup::validate_clumps(scene);  // after the particles: it reads their arrays
-  dem_setup::refuse_clumps_with_absorbing_planes(scene, "CUDA backend");
   // The CPU reference restores a restart's contact history; the device lists do not take one
   // yet (docs/scene-format.md, "Contact history in frames").
   if (scene.contact_history) {

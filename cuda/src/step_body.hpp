@@ -737,7 +737,9 @@ TD_HOST_DEVICE TD_INLINE void store_member_loads(const KernelArguments<Real>& a,
                                  widen(g.damping_force),
                                  widen(g.tangential_force),
                                  widen(g.tangential_torque),
-                                 widen(g.rolling_torque)};
+                                 widen(g.rolling_torque),
+                                 g.boundary_dashpot,
+                                 g.boundary_reaction};
   const double rolling_rate = c.capsules.count != 0 ? g.wall_rolling_rate : 0.0;
   if constexpr (kMode != StepMode::initial) {
     t.accumulated[kNormalDampingRateSum] = g.wall_normal_damping_rate;

@@ -179,6 +179,84 @@ Scene free_rotor() {
   return s;
 }
 
+/// Clumps on absorbing (Lysmer) planes, the Eq. 6 bed's boundary: a walled box whose floor and
+/// x- wall are absorbing (docs/theory/boundaries.md), the wave speeds given, the bulk density
+/// computed from the bed (a clump counted once: mass shares). The bottom layer lies on the floor
+/// at 2 % overlap (flat dimers and free spheres: every member a boundary particle with a static
+/// reaction F_0), its first column against the x- wall (dimers along y), moving and spinning at
+/// random so that both the normal and the shear dashpots act on members from the first step; two
+/// layers of tumbling dimers, tetrahedra, bent trimers and spheres fall onto it under tilted
+/// gravity. The y walls and x+ are ordinary planes.
+Scene absorbing_bed() {
+  Scene s;
+  s.materials.push_back(grain_material());
+  s.time.step = 2e-5;
+  s.gravity = {0.3, -0.2, -9.81};
+  s.neighbours.forced_rebuild_interval = 10;
+  const double r = 0.002, cell = 3.6 * r;
+  const int per_side = 4;
+  const double side = per_side * cell;
+  const char* names[5] = {"absorbing floor", "absorbing x-", "x+", "y-", "y+"};
+  const Vec3 normals[5] = {{0, 0, 1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
+  const Vec3 points[5] = {{0, 0, 0}, {0, 0, 0}, {side, 0, 0}, {0, 0, 0}, {0, side, 0}};
+  for (int k = 0; k < 5; ++k) {
+    Plane p;
+    p.name = names[k];
+    p.normal = normals[k];
+    p.point = points[k];
+    s.planes.push_back(p);
+  }
+  s.absorbing_boundary.planes = {0, 1};
+  s.absorbing_boundary.p_wave_speed = 100.0;  // given: an unbonded bed has no estimate
+  s.absorbing_boundary.s_wave_speed = 50.0;
+  s.clumps.templates = {dimer(r), tetra(0.8 * r), bent_trimer(0.9 * r)};
+  Random random{5};
+  const double seat = 0.98;  // centre height / radius on the absorbing planes: 2 % overlap
+  for (int layer = 0; layer < 3; ++layer) {
+    for (int in_layer = 0; in_layer < per_side * per_side; ++in_layer) {
+      const int column = in_layer % per_side, row = in_layer / per_side;
+      const bool bottom = layer == 0;
+      const double speed = bottom ? 0.2 : 1.5;
+      const double spin_rate = bottom ? 20.0 : 60.0;
+      const Vec3 velocity{speed * (random.uniform() - 0.5), speed * (random.uniform() - 0.5),
+                          speed * (random.uniform() - 0.5) - (bottom ? 0.0 : 0.5)};
+      const Vec3 spin{spin_rate * (random.uniform() - 0.5), spin_rate * (random.uniform() - 0.5),
+                      spin_rate * (random.uniform() - 0.5)};
+      Vec3 centre{(column + 0.5) * cell, (row + 0.5) * cell, (layer + 0.6) * cell};
+      if ((layer * 16 + in_layer) % 5 == 4) {  // a free sphere among the clumps
+        const double radius = (0.8 + 0.3 * random.uniform()) * r;
+        if (bottom) centre.z = seat * radius;
+        if (bottom && column == 0) centre.x = seat * radius;
+        s.particles.add(centre, radius, 0, velocity, spin);
+        continue;
+      }
+      Clump c;
+      c.position = centre;
+      c.velocity = velocity;
+      c.angular_velocity = spin;
+      if (bottom) {
+        // A flat dimer (both members on the floor), along y in the first column (both against
+        // the x- wall too), turned about z elsewhere.
+        c.template_index = 0;
+        c.scale = 1.0;
+        c.position.z = seat * r;
+        if (column == 0) {
+          c.position.x = seat * r;
+          c.orientation = axis_angle({0.0, 0.0, 1.0}, 0.5 * M_PI);
+        } else {
+          c.orientation = axis_angle({0.0, 0.0, 1.0}, 2.0 * M_PI * random.uniform());
+        }
+      } else {
+        c.template_index = in_layer % 3;
+        c.scale = 0.9 + 0.2 * random.uniform();
+        c.orientation = uniform_rotation(random.uniform(), random.uniform(), random.uniform());
+      }
+      append_clump(s, c, 0);
+    }
+  }
+  return s;
+}
+
 struct Case {
   std::string name;
   Scene (*make)();
@@ -190,7 +268,8 @@ std::vector<Case> cases() {
   // remainder graphs and single steps).
   return {{"settling_bed", &settling_bed, {1, 499, 1370, 3130}},
           {"mesh_floor", &clump_on_mesh_floor, {1, 999, 1700, 3300}},
-          {"free_rotor", &free_rotor, {1, 499, 1500}}};
+          {"free_rotor", &free_rotor, {1, 499, 1500}},
+          {"absorbing_bed", &absorbing_bed, {1, 499, 1500}}};
 }
 
 using Param = TargetCase<Case>;
@@ -199,9 +278,10 @@ std::vector<Param> params() {
   std::vector<Param> out;
   for (const Target& t : targets_of_this_build()) {
     for (Case c : cases()) {
-      if (t.precision == Precision::mixed && c.name == "settling_bed") {
-        // The float law's trajectories part in the colliding bed (measured below): the mixed
-        // mode's aggregates are compared over its first 500 steps, as the sphere beds' mixed
+      if (t.precision == Precision::mixed &&
+          (c.name == "settling_bed" || c.name == "absorbing_bed")) {
+        // The float law's trajectories part in the colliding beds (measured below): the mixed
+        // mode's aggregates are compared over their first 500 steps, as the sphere beds' mixed
         // checks over a few hundred.
         c.chunks = {1, 499};
       }
@@ -271,7 +351,12 @@ class ClumpEquivalence : public testing::TestWithParam<Param> {
   }
   double late_ledger_bound() const {
     if (!mixed()) return 1e-6;
-    return GetParam().scene.name == "settling_bed" ? 1e-5 : 1e-7;
+    if (GetParam().scene.name == "settling_bed") return 1e-5;
+    // The absorbing bed at step 500: measured 9.7e-8 of the energy scale on the emulation (the
+    // float law's dashpot velocities and contacts; the dashpots themselves are double); bound a
+    // factor of 10 above it, for the device's FMA in the mixed kernels.
+    if (GetParam().scene.name == "absorbing_bed") return 1e-6;
+    return 1e-7;
   }
 
   void compare() {
@@ -372,6 +457,7 @@ class ClumpEquivalence : public testing::TestWithParam<Param> {
     energy("friction work", et.friction_work, er.friction_work);
     energy("rolling friction work", et.rolling_friction_work, er.rolling_friction_work);
     energy("work by moving walls", et.work_by_moving_walls, er.work_by_moving_walls);
+    energy("boundary damping work", et.boundary_damping_work, er.boundary_damping_work);
     std::printf("  %-24s %.3e of the energy scale %.4e J\n", "worst energy term", worst, scale);
   }
 
@@ -418,6 +504,16 @@ TEST_P(ClumpEquivalence, MatchesTheReferenceThroughTheRun) {
     // damping did work.
     EXPECT_GT(reference_->energies().normal_damping_work, 0.0)
         << "the clump never reached the mesh floor";
+  } else if (GetParam().scene.name == "absorbing_bed") {
+    // The absorbing planes acted on the members: the dashpots absorbed energy and the static
+    // reactions did work (the bed moves against them), and the falling layers reached the
+    // bottom one.
+    const EnergyReport e = reference_->energies();
+    EXPECT_GT(e.boundary_damping_work, 0.0) << "no dashpot work";
+    EXPECT_NE(e.work_by_moving_walls, 0.0) << "no work of the static reactions";
+    // Measured on the reference: 6 contacts at step 500 (the mixed mode's last check), 17 at
+    // step 2000.
+    EXPECT_GT(max_contacts, mixed() ? 3 : 10) << "the layers did not meet";
   } else {
     EXPECT_EQ(max_contacts, 0) << "the rotor is meant to be torque-free";
   }
@@ -589,35 +685,6 @@ TEST_P(ClumpRefusal, CombinationsTheReferenceRefusesAreRefusedWithTheKeyNamed) {
     Scene s = free_rotor();
     s.particles.position[1].x += 1e-4;  // member 1 away from its rigid place
     expect_refused(s, "particles.position[1]");
-  }
-}
-
-/// Clumps with absorbing planes: the reference runs them (dem_clump_boundary_test); the CUDA
-/// backend's clump kernel does not book the planes' powers, so it refuses them, naming the key.
-TEST_P(ClumpRefusal, AbsorbingPlanesWithClumpsRunOnTheReferenceAndAreRefusedHere) {
-  if (const std::string reason = skip_reason(GetParam()); !reason.empty()) GTEST_SKIP() << reason;
-  Scene s = free_rotor();
-  Plane floor;
-  floor.name = "floor";
-  floor.normal = {0.0, 0.0, 1.0};
-  double lowest = s.particles.position[0].z - s.particles.radius[0];
-  for (std::size_t i = 0; i < s.particles.size(); ++i) {
-    lowest = std::min(lowest, s.particles.position[i].z - s.particles.radius[i]);
-  }
-  floor.point = {0.0, 0.0, lowest};  // touching the lowest member: a boundary particle
-  s.planes.push_back(floor);
-  s.absorbing_boundary.planes = {0};
-  s.absorbing_boundary.p_wave_speed = 100.0;
-  s.absorbing_boundary.s_wave_speed = 50.0;
-  BackendOptions options;
-  options.threads = 1;
-  EXPECT_NO_THROW(make_cpu_dem_backend(s, options));
-  try {
-    make_target(GetParam(), s);
-    ADD_FAILURE() << "accepted";
-  } catch (const InvalidSceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("absorbing_boundary.planes"), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("CUDA backend"), std::string::npos) << e.what();
   }
 }
 

@@ -5,7 +5,6 @@
 /// bodies, and their members as the particles say). Host only; both throw InvalidSceneError
 /// naming the key.
 
-#include <string>
 #include <vector>
 
 #include "touchdown/scene.hpp"
@@ -21,9 +20,5 @@ void validate_rolling_models(const Scene& scene, const std::vector<bool>& used_b
 /// bodies well formed; the members where the pose puts them and moving rigidly with it.
 /// Normalises each body's orientation. Call after the particles' own checks.
 void validate_clumps(Scene& scene);
-
-/// Refuses clumps together with absorbing planes, naming `backend` (one that does not run the
-/// combination: the CUDA backend; the CPU reference runs it).
-void refuse_clumps_with_absorbing_planes(const Scene& scene, const std::string& backend);
 
 }  // namespace touchdown::dem_setup
