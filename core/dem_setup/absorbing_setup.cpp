@@ -3,13 +3,17 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
+#include <utility>
 
 #include "touchdown/contact/contact_geometry.hpp"
 #include "touchdown/contact/hertz_mindlin.hpp"
+#include "touchdown/dem_setup/periodic_images.hpp"
 #include "touchdown/errors.hpp"
 
 namespace touchdown::dem_setup {
@@ -23,7 +27,135 @@ void require_given(const char* key, const std::optional<double>& value) {
   }
 }
 
+using CellKey = std::array<std::int64_t, 3>;
+
+constexpr double kTouchingOverlapFraction = 1e-10;
+
+/// Clump of each particle (-1: a free sphere), so that a clump's own member pairs are skipped.
+std::vector<std::int64_t> clump_of_particles(const Scene& scene) {
+  std::vector<std::int64_t> out(scene.particles.size(), -1);
+  for (std::size_t c = 0; c < scene.clumps.bodies.size(); ++c) {
+    const Clump& body = scene.clumps.bodies[c];
+    if (body.template_index < 0 ||
+        static_cast<std::size_t>(body.template_index) >= scene.clumps.templates.size()) {
+      continue;  // the backends' clump set-up refuses it with its own message
+    }
+    const std::size_t members =
+        scene.clumps.templates[static_cast<std::size_t>(body.template_index)].member_offsets.size();
+    for (std::size_t k = 0; k < members; ++k) {
+      const auto i = static_cast<std::size_t>(body.first_particle) + k;
+      if (body.first_particle >= 0 && i < out.size()) out[i] = static_cast<std::int64_t>(c);
+    }
+  }
+  return out;
+}
+
 }  // namespace
+
+std::vector<SpringBranch> contact_springs(const Scene& scene,
+                                          const std::vector<PairProperties>& pair_table) {
+  const ParticleArrays& p = scene.particles;
+  const std::size_t n = p.size();
+  std::vector<SpringBranch> out;
+  if (n < 2) return out;
+  const PeriodicImages images(scene.periodic_box);
+  const std::vector<std::int64_t> clump = clump_of_particles(scene);
+  const std::size_t material_count = scene.materials.size();
+
+  // Cell search: cells of edge >= the largest contact reach 2 r_max (per periodic axis the box
+  // length over a whole number of cells), so every overlapping pair lies in neighbouring cells.
+  std::vector<Vec3> wrapped = p.position;
+  for (Vec3& x : wrapped) images.wrap(x);
+  double r_max = 0.0;
+  for (double r : p.radius) r_max = std::max(r_max, r);
+  const double reach = 2.0 * r_max;
+  if (!(reach > 0.0)) return out;
+  std::array<double, 3> lo{}, edge{};
+  std::array<std::int64_t, 3> periodic_cells{0, 0, 0};
+  for (int axis = 0; axis < 3; ++axis) {
+    if (images.periodic(axis)) {
+      lo[static_cast<std::size_t>(axis)] = images.lower(axis);
+      const double length = images.length(axis);
+      const auto cells = std::max<std::int64_t>(1, static_cast<std::int64_t>(std::floor(length / reach)));
+      periodic_cells[static_cast<std::size_t>(axis)] = cells;
+      edge[static_cast<std::size_t>(axis)] = length / static_cast<double>(cells);
+    } else {
+      double low = std::numeric_limits<double>::infinity();
+      for (const Vec3& x : wrapped) low = std::min(low, PeriodicImages::component(x, axis));
+      lo[static_cast<std::size_t>(axis)] = low;
+      edge[static_cast<std::size_t>(axis)] = reach;
+    }
+  }
+  const auto cell_of = [&](const Vec3& x) {
+    CellKey key{};
+    for (int axis = 0; axis < 3; ++axis) {
+      const auto a = static_cast<std::size_t>(axis);
+      auto c = static_cast<std::int64_t>(std::floor((PeriodicImages::component(x, axis) - lo[a]) / edge[a]));
+      if (periodic_cells[a] > 0) c = std::clamp<std::int64_t>(c, 0, periodic_cells[a] - 1);
+      key[a] = c;
+    }
+    return key;
+  };
+  std::vector<std::pair<CellKey, std::size_t>> binned(n);
+  for (std::size_t i = 0; i < n; ++i) binned[i] = {cell_of(wrapped[i]), i};
+  std::sort(binned.begin(), binned.end());
+
+  std::vector<std::pair<std::size_t, std::size_t>> pairs;
+  for (std::size_t i = 0; i < n; ++i) {
+    const CellKey home = cell_of(wrapped[i]);
+    // The neighbouring cells along each axis, wrapped and without repeats (a periodic axis of one
+    // or two cells would otherwise visit a cell twice).
+    std::array<std::vector<std::int64_t>, 3> around;
+    for (std::size_t a = 0; a < 3; ++a) {
+      for (std::int64_t d = -1; d <= 1; ++d) {
+        std::int64_t c = home[a] + d;
+        if (periodic_cells[a] > 0) c = ((c % periodic_cells[a]) + periodic_cells[a]) % periodic_cells[a];
+        if (std::find(around[a].begin(), around[a].end(), c) == around[a].end()) around[a].push_back(c);
+      }
+    }
+    for (std::int64_t cx : around[0]) {
+      for (std::int64_t cy : around[1]) {
+        for (std::int64_t cz : around[2]) {
+          const CellKey key{cx, cy, cz};
+          auto it = std::lower_bound(binned.begin(), binned.end(), std::make_pair(key, std::size_t{0}));
+          for (; it != binned.end() && it->first == key; ++it) {
+            const std::size_t j = it->second;
+            if (j <= i) continue;
+            if (clump[i] >= 0 && clump[i] == clump[j]) continue;  // a clump's own members
+            pairs.emplace_back(i, j);
+          }
+        }
+      }
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+
+  for (const auto& [i, j] : pairs) {
+    Vec3 offset = p.position[j] - p.position[i];
+    if (images.any()) {
+      std::uint8_t code = 0;
+      offset = images.minimum_image(offset, code);
+    }
+    SphereContact c;
+    if (!sphere_sphere_contact(offset, p.radius[i], p.radius[j], 1.0, 1.0, Vec3{}, Vec3{}, Vec3{},
+                               Vec3{}, c)) {
+      continue;
+    }
+    // Spheres placed touching (a lattice at spacing r_i + r_j) overlap by rounding only, ~1e-16
+    // of their distance times the coordinates' size; such a pair carries no load and no wave.
+    // Below 1e-10 of r_i + r_j it is not a contact for the estimate (a settled bed's contacts
+    // overlap by 1e-5 to 1e-2 of it).
+    if (c.kinematics.overlap <= kTouchingOverlapFraction * (p.radius[i] + p.radius[j])) continue;
+    const PairProperties& props =
+        pair_table[static_cast<std::size_t>(p.material[i]) * material_count +
+                   static_cast<std::size_t>(p.material[j])];
+    // The tangent stiffnesses of hertz_mindlin() at the static overlap (fresh history).
+    const double sqrt_r_delta = std::sqrt(c.kinematics.effective_radius * c.kinematics.overlap);
+    out.push_back({offset, 2.0 * props.effective_youngs_modulus * sqrt_r_delta,
+                   8.0 * props.effective_shear_modulus * sqrt_r_delta});
+  }
+  return out;
+}
 
 double bounding_volume(const ParticleArrays& p) {
   const double inf = std::numeric_limits<double>::infinity();
@@ -63,10 +195,15 @@ AbsorbingSetup make_absorbing_setup(const Scene& scene, const std::vector<double
   const bool estimate = !b.p_wave_speed || !b.s_wave_speed;
   std::vector<SpringBranch> springs;
   if (estimate) {
+    // [choice] A bonded bed keeps the bonds-only estimate (the bond law replaces the contact
+    // between bonded particles); a bed without intact bonds uses its contacts at t = 0.
     springs = bond_springs();
+    if (springs.empty()) springs = contact_springs(scene, pair_table);
     if (springs.empty()) {
-      reject(fmt::format("absorbing_boundary.{}: not given, and the scene has no bonds to estimate "
-                         "it from (the Voigt estimate uses the bonds); give the wave speeds",
+      reject(fmt::format("absorbing_boundary.{0}: not given, and the scene has neither intact bonds "
+                         "nor sphere-sphere contacts at t = 0 to estimate it from (a loose bed "
+                         "carries no wave); give absorbing_boundary.p_wave_speed and s_wave_speed "
+                         "(scene file: boundaries.absorbing.p_wave_speed, s_wave_speed)",
                          b.p_wave_speed ? "s_wave_speed" : "p_wave_speed"));
     }
   }

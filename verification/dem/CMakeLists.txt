@@ -68,3 +68,10 @@ if(TARGET touchdown_regolith)
   touchdown_add_test(NAME dem_clump_bed_statistics_test SOURCES clump_bed_statistics_test.cpp
                      LIBS touchdown_regolith)
 endif()
+# Absorbing planes of an unbonded bed: the Voigt estimate from the contacts (closed forms, clumps,
+# periodic seam, bonded beds unchanged, loose cloud refused) and a pulse through a Hertz column.
+if(TARGET touchdown_backends)
+  touchdown_add_test(NAME dem_absorbing_contact_estimate_test
+                     SOURCES absorbing_contact_estimate_test.cpp
+                     LIBS touchdown_backends touchdown_dem_setup)
+endif()

@@ -3,7 +3,8 @@
 /// The host set-up of the Lysmer-Kuhlemeyer absorbing planes, shared by every backend (the CPU
 /// reference's AbsorbingBoundarySet and the CUDA backend's upload): the checks of
 /// scene.absorbing_boundary with their messages, the bed's bulk density over the box bounding the
-/// particles, the wave speeds (given, or the Voigt estimate from the bonds), and per absorbing
+/// particles, the wave speeds (given, or the Voigt estimate from the bonds, or for a bed without
+/// intact bonds from its sphere-sphere contacts at t = 0), and per absorbing
 /// plane its boundary particles at t = 0 with their dashpot coefficients and the plane's static
 /// reaction on them (docs/theory/boundaries.md). One implementation, so that both backends start
 /// from bitwise the same boundary. Host only.
@@ -49,10 +50,21 @@ struct AbsorbingSetup {
 /// Validates scene.absorbing_boundary (InvalidSceneError naming the key) and sets it up (plane
 /// normals already checked to be unit vectors). `pair_table` is the materials' pair table
 /// (material_count^2, row-major); `bond_springs` gives the intact bonds as springs at the
-/// scene's positions (asked only when a wave speed is to be estimated).
+/// scene's positions (asked only when a wave speed is to be estimated). When it gives none, the
+/// estimate uses contact_springs(scene, pair_table) instead; when that is empty too, a wave speed
+/// that is not given is refused (docs/theory/boundaries.md, "Wave speeds and density").
 AbsorbingSetup make_absorbing_setup(const Scene& scene, const std::vector<double>& masses,
                                     const std::vector<PairProperties>& pair_table,
                                     const std::function<std::vector<SpringBranch>()>& bond_springs);
+
+/// The sphere-sphere contacts of the scene's particles at their t = 0 positions as linear springs
+/// for the Voigt estimate: every overlapping pair (minimum image in a periodic box), except two
+/// members of one clump, with branch x_j - x_i and the Hertz-Mindlin tangent stiffnesses at the
+/// static overlap delta (pairs overlapping by less than 1e-10 of r_i + r_j, touching to rounding,
+/// are left out), K_n = 2 E* sqrt(R* delta) and K_s = 8 G* sqrt(R* delta)
+/// (contact/hertz_mindlin.hpp), E*, G* from `pair_table`. In ascending (i, j). Host only.
+std::vector<SpringBranch> contact_springs(const Scene& scene,
+                                          const std::vector<PairProperties>& pair_table);
 
 /// Volume of the box bounding the particles' extents (centre +- radius), m^3.
 double bounding_volume(const ParticleArrays& particles);
