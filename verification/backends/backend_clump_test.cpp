@@ -257,6 +257,51 @@ Scene absorbing_bed() {
   return s;
 }
 
+/// A packed block of flat dimers (3 x 4 x 2, along x) whose neighbours overlap by 2 % of the
+/// radius, on the absorbing floor and against the absorbing x- wall at the same overlap, the wave
+/// speeds not given: both backends estimate them from the bed's contacts at t = 0 (the shared
+/// host set-up, dem_setup::contact_springs, a clump's own members left out), the unbonded soil of
+/// touchdown_earth_drop --grain dimer. The block springs apart a little and settles under
+/// gravity with random small velocities and spins.
+Scene packed_absorbing_bed() {
+  Scene s;
+  s.materials.push_back(grain_material());
+  s.time.step = 2e-5;
+  s.gravity = {0.0, 0.0, -9.81};
+  s.neighbours.forced_rebuild_interval = 10;
+  const double r = 0.002;
+  const int nx = 3, ny = 4, nz = 2;
+  const double seat = 0.98, pitch_x = 2.98 * r, pitch = 1.98 * r;
+  const char* names[5] = {"absorbing floor", "absorbing x-", "x+", "y-", "y+"};
+  const Vec3 normals[5] = {{0, 0, 1}, {1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}};
+  const Vec3 points[5] = {
+      {0, 0, 0}, {0, 0, 0}, {nx * pitch_x + 0.2 * r, 0, 0}, {0, 0, 0}, {0, ny * pitch + 0.2 * r, 0}};
+  for (int k = 0; k < 5; ++k) {
+    Plane p;
+    p.name = names[k];
+    p.normal = normals[k];
+    p.point = points[k];
+    s.planes.push_back(p);
+  }
+  s.absorbing_boundary.planes = {0, 1};  // wave speeds and bulk density from the bed
+  s.clumps.templates = {dimer(r)};
+  Random random{9};
+  for (int z = 0; z < nz; ++z) {
+    for (int y = 0; y < ny; ++y) {
+      for (int x = 0; x < nx; ++x) {
+        Clump c;
+        c.position = {(seat + 0.5) * r + x * pitch_x, (1.05 + 1.98 * y) * r, seat * r + z * pitch};
+        c.velocity = {0.05 * (random.uniform() - 0.5), 0.05 * (random.uniform() - 0.5),
+                      0.05 * (random.uniform() - 0.5)};
+        c.angular_velocity = {5.0 * (random.uniform() - 0.5), 5.0 * (random.uniform() - 0.5),
+                              5.0 * (random.uniform() - 0.5)};
+        append_clump(s, c, 0);
+      }
+    }
+  }
+  return s;
+}
+
 struct Case {
   std::string name;
   Scene (*make)();
@@ -269,7 +314,8 @@ std::vector<Case> cases() {
   return {{"settling_bed", &settling_bed, {1, 499, 1370, 3130}},
           {"mesh_floor", &clump_on_mesh_floor, {1, 999, 1700, 3300}},
           {"free_rotor", &free_rotor, {1, 499, 1500}},
-          {"absorbing_bed", &absorbing_bed, {1, 499, 1500}}};
+          {"absorbing_bed", &absorbing_bed, {1, 499, 1500}},
+          {"packed_absorbing_bed", &packed_absorbing_bed, {1, 499, 1000}}};
 }
 
 using Param = TargetCase<Case>;
@@ -504,6 +550,10 @@ TEST_P(ClumpEquivalence, MatchesTheReferenceThroughTheRun) {
     // damping did work.
     EXPECT_GT(reference_->energies().normal_damping_work, 0.0)
         << "the clump never reached the mesh floor";
+  } else if (GetParam().scene.name == "packed_absorbing_bed") {
+    const EnergyReport e = reference_->energies();
+    EXPECT_GT(e.boundary_damping_work, 0.0) << "no dashpot work";
+    EXPECT_GT(max_contacts, 10) << "the block is meant to stay packed";
   } else if (GetParam().scene.name == "absorbing_bed") {
     // The absorbing planes acted on the members: the dashpots absorbed energy and the static
     // reactions did work (the bed moves against them), and the falling layers reached the
