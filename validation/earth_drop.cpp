@@ -19,7 +19,7 @@
 // readings of the paper's garbled Eq. 2 (docs/validation.md, "Readings of the bond law") through
 // the existing ParallelBondSettings; unset, the bonds take the soil's E and nu (the default).
 //
-// The soil calibrated against TJ-1 (docs/validation.md, "Session 5"): --no-bonds --rigid-walls
+// The soil calibrated against TJ-1 (docs/validation.md, "Session 5"): --no-bonds [--rigid-walls]
 // --rolling-friction MU_R gives the spheres rolling resistance (constant directional torque,
 // Material::rolling_friction) sphere-sphere and sphere-wall (the box is of the soil's own
 // material); the lander-soil pair keeps the paper's Table 3 values (mu_s = 0.3, e_s = 0.1) with
@@ -31,8 +31,7 @@
 // --grain dimer|tetra [--member-spacing S] makes the soil of rigid multi-sphere clumps (the
 // options and meaning of touchdown_triaxial: member spheres of the drawn radius, centres S radii
 // apart; dimer aspect (S + 2) / 2, tetra a regular tetrahedron of edge S), deposited by the bed
-// generator (BedSpec::clump_shape). Clumps run without bonds (--no-bonds) and, on the CUDA
-// backend, without absorbing planes. --level removes whole clumps; the bed cache of a clump bed
+// generator (BedSpec::clump_shape). Clumps run without bonds (--no-bonds). --level removes whole clumps; the bed cache of a clump bed
 // holds the clumps' poses under its own file tag and key (grain and spacing), so it is never read
 // as a sphere bed or as another grain's.
 
@@ -53,7 +52,9 @@
 
 #include "touchdown/backend.hpp"
 #include "touchdown/clump_pose.hpp"
+#include "touchdown/contact/pair_properties.hpp"
 #include "touchdown/coupling/lander_landing.hpp"
+#include "touchdown/dem_setup/absorbing_setup.hpp"
 #include "touchdown/errors.hpp"
 #include "touchdown/lander/lander_model.hpp"
 #include "touchdown/regolith/bed_generator.hpp"
@@ -403,6 +404,39 @@ Bed make_bed(const Options& o, double side) {
   return bed;
 }
 
+/// The absorbing planes of an unbonded soil as the backends set them up (the shared host set-up,
+/// wave speeds from the contacts at t = 0), for the report; the particles' masses as the
+/// backends take them (a clump's union mass shared among its members as r_k^3). Empty for a
+/// bonded soil (its estimate needs the backend's bond set-up) or a rigid box.
+std::vector<dem_setup::AbsorbingFace> unbonded_absorbing_faces(const Scene& soil, const Options& o) {
+  if (!o.absorbing || o.bonds) return {};
+  const ParticleArrays& p = soil.particles;
+  std::vector<double> masses(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    masses[i] = soil.materials[static_cast<std::size_t>(p.material[i])].density * (4.0 / 3.0) * M_PI *
+                p.radius[i] * p.radius[i] * p.radius[i];
+  }
+  if (!soil.clumps.empty()) {
+    const ClumpMassProperties unit =
+        clump_mass_properties(soil.clumps.templates[0], soil.clumps.integration_columns);
+    for (const Clump& c : soil.clumps.bodies) {
+      const std::size_t members =
+          soil.clumps.templates[static_cast<std::size_t>(c.template_index)].member_radii.size();
+      const auto first = static_cast<std::size_t>(c.first_particle);
+      double sum_r3 = 0.0;
+      for (std::size_t k = first; k < first + members; ++k) sum_r3 += p.radius[k] * p.radius[k] * p.radius[k];
+      const double mass = soil.materials[static_cast<std::size_t>(p.material[first])].density * unit.volume *
+                          c.scale * c.scale * c.scale;
+      for (std::size_t k = first; k < first + members; ++k) {
+        masses[k] = mass * p.radius[k] * p.radius[k] * p.radius[k] / sum_r3;
+      }
+    }
+  }
+  return dem_setup::make_absorbing_setup(soil, masses, make_pair_property_table(soil),
+                                         [] { return std::vector<SpringBranch>{}; })
+      .faces;
+}
+
 /// Highest sphere top within `radius` (horizontally) of (x, y).
 double local_top(const ParticleArrays& p, double x, double y, double radius) {
   double top = -std::numeric_limits<double>::infinity();
@@ -495,8 +529,7 @@ int run(const Options& o) {
   }
   (void)grain_shape(o);  // an unknown --grain is refused before the deposition
   if (o.grain != "sphere" && o.bonds) {
-    throw InvalidSceneError("--grain " + o.grain + ": clumps run without parallel bonds; add --no-bonds "
-                            "(and --rigid-walls, as for any unbonded bed)");
+    throw InvalidSceneError("--grain " + o.grain + ": clumps run without parallel bonds; add --no-bonds");
   }
   if (o.grain != "sphere" && !(o.member_spacing >= 0.05 && o.member_spacing <= 2.0)) {
     throw InvalidSceneError(fmt::format("--member-spacing {} must be in [0.05, 2] radii (as touchdown_triaxial)",
@@ -616,14 +649,19 @@ int run(const Options& o) {
     soil.bonds.create_at_start = true;
   }
   if (o.absorbing) {
-    if (!o.bonds) {
-      throw InvalidSceneError("--no-bonds with absorbing planes: the planes' wave speeds are computed from "
-                              "the bonds, and an unbonded bed's depend on the confining pressure; add "
-                              "--rigid-walls (docs/validation.md, \"Session 5\")");
-    }
+    // Wave speeds and density unset: the backends estimate them (Voigt) from the bonds, or for an
+    // unbonded bed from its Hertz-Mindlin contacts at t = 0 (docs/theory/boundaries.md).
     soil.absorbing_boundary.planes = {0, 1, 2, 3, 4};  // floor and the four sides
   }
   soil.time.step = o.step_fraction * rayleigh_time_step(soil);
+  const std::vector<dem_setup::AbsorbingFace> absorbing_faces = unbonded_absorbing_faces(soil, o);
+  for (const dem_setup::AbsorbingFace& f : absorbing_faces) {
+    std::printf("absorbing plane %d (\"%s\"): %lld boundary particles over %.3f m^2, rho %.1f kg/m^3, "
+                "c_p %.2f m/s, c_s %.2f m/s (Voigt, from the contacts at t = 0)\n",
+                f.plane, soil.planes[static_cast<std::size_t>(f.plane)].name.c_str(),
+                static_cast<long long>(f.particles), f.covered_area, f.bulk_density, f.p_wave_speed,
+                f.s_wave_speed);
+  }
 
   // The lander: lowest pad point 5 mm above the highest sphere under any pad (legs at azimuths
   // k x 90 degrees, pads centred below the ankle joints), released so that it arrives there at
@@ -824,6 +862,17 @@ int run(const Options& o) {
   text += fmt::format("bonds: {}\nabsorbing: {}\nfidelity: {}\ntime_step_s: {:.5e}\nstep_fraction: {:.4f}\n",
                       landing.simulation().soil().read_bonds().size(), o.absorbing, o.fidelity,
                       soil.time.step, o.step_fraction);
+  if (!absorbing_faces.empty()) {
+    // The absorbing planes' estimate for an unbonded soil (floor, x_min, x_max, y_min, y_max).
+    std::string cp, cs;
+    for (const dem_setup::AbsorbingFace& f : absorbing_faces) {
+      cp += fmt::format("{}{:.3f}", cp.empty() ? "" : ", ", f.p_wave_speed);
+      cs += fmt::format("{}{:.3f}", cs.empty() ? "" : ", ", f.s_wave_speed);
+    }
+    text += fmt::format("absorbing_wave_speeds_from: contacts\nabsorbing_bulk_density: {:.1f}\n"
+                        "absorbing_p_wave_speed_m_s: [{}]\nabsorbing_s_wave_speed_m_s: [{}]\n",
+                        absorbing_faces[0].bulk_density, cp, cs);
+  }
   text += fmt::format("first_contact_s: {:.5f}\npeak_leg_force_kN: {:.3f}\npeak_leg_force_time_s: {:.5f}\n"
                       "peak_leg_fz_kN: [{:.3f}, {:.3f}, {:.3f}, {:.3f}]\npeak_total_force_kN: {:.3f}\n",
                       sum.first_contact_time, 1e-3 * peak_leg, time_of_peak, 1e-3 * peak_fz[0],
@@ -907,7 +956,7 @@ int main(int argc, char** argv) {
   app.add_option("--tensile-strength", o.tensile_strength, "bond tensile strength, Pa");
   app.add_option("--shear-strength", o.shear_strength, "bond shear strength, Pa");
   app.add_option("--gap-tolerance", o.gap_tolerance, "bond creation gap / mean radius");
-  app.add_flag("!--no-bonds", o.bonds, "unbonded soil (needs --rigid-walls)");
+  app.add_flag("!--no-bonds", o.bonds, "unbonded soil (absorbing planes: wave speeds from the contacts)");
   app.add_option("--rolling-friction", o.rolling_friction,
                  "soil rolling friction mu_r (sphere-sphere and sphere-wall, under --rolling-model; switched on "
                  "after the deposition; 0: off, the default)");
