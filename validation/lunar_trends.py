@@ -96,9 +96,14 @@ def step_slopes(points: list) -> tuple:
     return first, last
 
 
-def about_linear(points: list) -> bool:
+def slope_ratio(points: list) -> float:
+    """The last step's slope over the first's (inf where the first step is flat)."""
     first, last = step_slopes(points)
-    return monotone(points, 1) and 0.5 <= last / first <= 2.0
+    return last / first if first != 0 else float("inf")
+
+
+def about_linear(points: list) -> bool:
+    return monotone(points, 1) and 0.5 <= slope_ratio(points) <= 2.0
 
 
 def saturates(points: list) -> bool:
@@ -146,23 +151,19 @@ def paper_claims(runs: dict) -> list:
               fmt_series(v_force, " kN") + f"; slopes first {first:.3g}, last {last:.3g} kN/(m/s)")
         claim("Fig. 15: the impact depth rises with the landing speed (4-0)", monotone(v_depth, 1),
               fmt_series(v_depth, " mm"))
-        first, last = step_slopes(v_e4)
         claim("Fig. 16: the soil's absorbed energy rises about linearly with the speed (4-0)",
-              about_linear(v_e4), fmt_series(v_e4, " J") + f"; last/first slope {last / first:.2f}")
+              about_linear(v_e4), fmt_series(v_e4, " J") + f"; last/first slope {slope_ratio(v_e4):.2f}")
     m_force = series(runs, "M", "4-0", "peak_total_kN", base_of("peak_total_kN", 1000))
     m_depth = series(runs, "M", "4-0", "depth_mm", base_of("depth_mm", 1000))
     m_e4 = series(runs, "M", "4-0", "E4_J", base_of("E4_J", 1000))
     if len(m_force) >= 3:
-        first, last = step_slopes(m_force)
         claim("Fig. 17: the peak force rises with the lander mass, then levels off",
               monotone(m_force, 1) and saturates(m_force),
-              fmt_series(m_force, " kN") + f"; last/first slope {last / first:.2f}")
-        first, last = step_slopes(m_depth)
+              fmt_series(m_force, " kN") + f"; last/first slope {slope_ratio(m_force):.2f}")
         claim("Fig. 18: the impact depth rises about linearly with the mass", about_linear(m_depth),
-              fmt_series(m_depth, " mm") + f"; last/first slope {last / first:.2f}")
-        first, last = step_slopes(m_e4)
+              fmt_series(m_depth, " mm") + f"; last/first slope {slope_ratio(m_depth):.2f}")
         claim("Fig. 19: the soil's absorbed energy rises about linearly with the mass", about_linear(m_e4),
-              fmt_series(m_e4, " J") + f"; last/first slope {last / first:.2f}")
+              fmt_series(m_e4, " J") + f"; last/first slope {slope_ratio(m_e4):.2f}")
     s_force = {m: series(runs, "S", m, "peak_total_kN", base_of("peak_total_kN", 5)) for m in ("2-2", "1-2-1")}
     s_depth = {m: series(runs, "S", m, "depth_mm", base_of("depth_mm", 5)) for m in ("2-2", "1-2-1")}
     if all(len(s) >= 3 for s in s_force.values()):
