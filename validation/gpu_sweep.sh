@@ -152,6 +152,33 @@ run5() {  # run5 NAME ...: a session-5 row (as run), refused without MU_R
   fi
   run "$@"
 }
+# --- Session 8 rows (docs/validation.md, "Session 8"); run only them with ONLY=s8_. The soil at
+# TJ-1's friction angle (docs/validation.md, "A soil at TJ-1's angle (E x 10)": 2.0 dimers,
+# elastic-plastic mu_r 1.5, random placement, E = 488 MPa, ten times Table 1's; 0.2 m first stage;
+# on the CPU's 0.8 m bed in a rigid box 101.9 / 90.4 kN and 97.1 / 108.3 mm) on the Eq. 6 bed,
+# first in a rigid box as on the CPU, then with absorbing floor and sides (U4: since 7ec2df7 and
+# 505597b the CUDA backend takes clumps with absorbing planes and the planes of an unbonded bed get
+# their wave speeds from its contacts). PREDICTIONS written before any run:
+geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.15 "_d20r_E10"  # its own bed cache (grain, placement, E)
+# U1 (~1-2 min: the deposition at the E x 10 step, 1.857e-5 s, is 3.2 times the paper-E steps)
+# PREDICTION: 85-100 kN at 5 ms, 85-100 mm of pad penetration (the Table 1 bonded soil was 14 %
+# shallower on the Eq. 6 bed than on the 0.8 m one, the sphere soils 4-10 %); strokes 150-190 mm,
+# no hard stop; it rebounds as on the CPU bed. The deposition may stop at the overlap guard as the
+# paper-E dimers did at t = 1.48 s (T10); at E x 10 the overlaps are about 4.6 times smaller.
+TJ1_SOIL="--no-bonds --grain dimer --member-spacing 2 --placement random --youngs-modulus 4.88e8 \
+  --rolling-friction 1.5 --rolling-model elastic_plastic --stage1-stroke 0.2"
+TJ1="$TJ1_SOIL --rigid-walls"
+run s8_d20_eq6_ep15_E10_random       tj1_angle 0.045 1 0.05 1e-5 $TJ1
+# U2 (~1-2 min) U1 on a second bed (seed 2). PREDICTION: within the bed-to-bed scatter of the
+# sphere rows (T1 against its seed 2: 5 ms force +23 %, penetration -3 %), so 75-115 kN, 85-105 mm.
+run s8_d20_eq6_ep15_E10_random_seed2 tj1_angle 0.045 2 0.05 1e-5 $TJ1
+# U3 (~1 min) U1 at R = 60 mm (the particle-size sensitivity). PREDICTION: the force within 10 % of
+# U1, penetration -5 to +15 % (T13 against T9: +10 %).
+run s8_d20_eq6_ep15_E10_random_r60   tj1_angle 0.060 1 0.05 1e-5 $TJ1
+# U4 (~30 s, U1's bed) U1 with absorbing floor and sides. PREDICTION: within 5 % of U1 in force
+# and penetration (the Table 1 rows: rigid against absorbing walls within the time-step scatter,
+# the impact's 70 ms being long against the bed's wave transit); the rebound a little slower.
+run s8_d20_eq6_ep15_E10_random_abs   tj1_angle 0.045 1 0.05 1e-5 $TJ1_SOIL
 # --- Session 7 rows (docs/validation.md, "Session 7: the first stage the test needs"); run only
 # them with ONLY=s7_. The test's report (80 kN at most on a leg, 90 mm, the 90 kN second stage
 # idle) bounds the first stage's stroke: the 57.7 kJ of touchdown plus M g times the descent must
