@@ -66,3 +66,16 @@ if(TOUCHDOWN_HAVE_CUDA)
   touchdown_add_test(NAME backend_clump_gpu_test SOURCES backend_clump_test.cpp
                      LIBS touchdown_backend_test_support_device LABELS gpu)
 endif()
+
+# The 2.0-dimer deposition's peak overlap on the reference and the backend under test (prints a
+# table for docs/verification/cuda.md "Clumps"; not a test).
+if(TARGET touchdown_regolith)
+  add_executable(backend_clump_deposition_study clump_deposition_study.cpp)
+  target_link_libraries(backend_clump_deposition_study PRIVATE touchdown_backend_test_support
+                        touchdown_regolith touchdown_warnings)
+  if(TOUCHDOWN_HAVE_CUDA)
+    add_executable(backend_clump_deposition_study_gpu clump_deposition_study.cpp)
+    target_link_libraries(backend_clump_deposition_study_gpu PRIVATE
+                          touchdown_backend_test_support_device touchdown_regolith touchdown_warnings)
+  endif()
+endif()
