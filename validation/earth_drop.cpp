@@ -437,6 +437,42 @@ std::vector<dem_setup::AbsorbingFace> unbonded_absorbing_faces(const Scene& soil
       .faces;
 }
 
+/// How far the particles next to a box plane at t = 0 (gap at most 0.1 of their radius, the
+/// absorbing planes' capture rule) moved out of the bed (against the plane's normal) by the end:
+/// an absorbing face has no static stiffness beyond its t = 0 reaction, so a sustained load makes
+/// it creep (docs/theory/boundaries.md); a rigid face shows only its contacts' extra overlap.
+struct FaceMotion {
+  int plane = -1;
+  std::int64_t particles = 0;
+  double mean_outward = 0.0;  ///< m
+  double max_outward = 0.0;   ///< m
+};
+
+std::vector<FaceMotion> box_face_motion(const Scene& start, const ParticleArrays& now) {
+  std::vector<FaceMotion> out;
+  if (now.size() != start.particles.size()) return out;
+  for (std::size_t k = 0; k < start.planes.size() && k < 5; ++k) {  // floor and four sides
+    const Plane& plane = start.planes[k];
+    FaceMotion f;
+    f.plane = static_cast<int>(k);
+    double sum = 0.0;
+    f.max_outward = -std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < now.size(); ++i) {
+      const Vec3 x = start.particles.position[i];
+      const double r = start.particles.radius[i];
+      if (dot(x - plane.point, plane.normal) - r > 0.1 * r) continue;
+      const double outward = -dot(now.position[i] - x, plane.normal);
+      sum += outward;
+      f.max_outward = std::max(f.max_outward, outward);
+      ++f.particles;
+    }
+    if (f.particles == 0) continue;
+    f.mean_outward = sum / static_cast<double>(f.particles);
+    out.push_back(f);
+  }
+  return out;
+}
+
 /// Highest sphere top within `radius` (horizontally) of (x, y).
 double local_top(const ParticleArrays& p, double x, double y, double radius) {
   double top = -std::numeric_limits<double>::infinity();
@@ -618,6 +654,18 @@ int run(const Options& o) {
       levelled.particles = kept;
     }
     levelled_stats = regolith::measure_bed(kept, levelled.materials, regolith::BedFrame{-o.depth, side * side});
+  }
+  // A clump bed measured by grains (a clump one grain, its union's volume, no contacts between its
+  // own members); the member-based statistics above are kept for the older summaries' keys.
+  std::optional<regolith::BedStatistics> grain_stats;
+  if (!levelled.clumps.empty()) {
+    grain_stats = regolith::measure_bed(levelled.particles, levelled.materials,
+                                        regolith::BedFrame{-o.depth, side * side}, levelled.clumps);
+    std::printf("by grains: %lld grains, porosity %.4f, bulk density %.1f kg/m^3, Z %.3f (core %.3f), "
+                "rattlers %.1f %%\n",
+                static_cast<long long>(grain_stats->grain_count), grain_stats->porosity,
+                grain_stats->bulk_density, grain_stats->coordination_number,
+                grain_stats->core_coordination_number, 100.0 * grain_stats->rattler_fraction);
   }
 
   // The landing scene: the settled bed, steel pads (material 2) with the Table 3 lander-soil pair.
@@ -808,6 +856,15 @@ int run(const Options& o) {
   }
 
   if (stop_code != 0) std::fprintf(stderr, "%s\n", stop_reason.c_str());
+  const std::vector<FaceMotion> face_motion =
+      box_face_motion(soil, landing.simulation().soil().read_particles().particles);
+  for (const FaceMotion& f : face_motion) {
+    std::printf("box plane %d (\"%s\", %s): its %lld particles at t = 0 moved out of the bed by %.2f mm "
+                "on average, %.2f mm at most\n",
+                f.plane, soil.planes[static_cast<std::size_t>(f.plane)].name.c_str(),
+                o.absorbing ? "absorbing" : "rigid", static_cast<long long>(f.particles),
+                1e3 * f.mean_outward, 1e3 * f.max_outward);
+  }
   const coupling::LandingSummary& sum = landing.summary();
   const coupling::LandingSample& last = landing.last();
   const coupling::CoupledEnergy ce = landing.simulation().energy();
@@ -834,7 +891,10 @@ int run(const Options& o) {
                       o.bonds ? "bonded" : "unbonded", o.rolling_friction, o.rolling_model, o.pad_rolling_friction);
   text += fmt::format("levelled: {}\n", o.level);
   // The grain; for clumps the count of clumps and the solid fraction of their unions (the
-  // members' porosity below counts a clump's overlaps twice).
+  // members' porosity below counts a clump's overlaps twice), and the bed measured by grains
+  // (grain_*: regolith::measure_bed with the clumps; porosity, bulk_density and coordination
+  // below keep their meaning of the earlier summaries: the member spheres, a clump's own member
+  // pairs counted as contacts).
   text += fmt::format("grain: {}\nplacement: {}\n", o.grain, o.placement);
   if (!soil.clumps.empty()) {
     const ClumpMassProperties unit = clump_mass_properties(soil.clumps.templates[0], soil.clumps.integration_columns);
@@ -847,6 +907,14 @@ int run(const Options& o) {
                         o.member_spacing, soil.clumps.bodies.size(),
                         1.0 - (1.0 - levelled_stats.porosity) * union_share,
                         levelled_stats.bulk_density * union_share);
+    if (grain_stats) {
+      text += fmt::format("grains: {}\ngrain_porosity: {:.4f}\ngrain_bulk_density: {:.1f}\n"
+                          "grain_coordination: {:.3f}\ngrain_core_coordination: {:.3f}\n"
+                          "grain_rattler_fraction: {:.4f}\n",
+                          grain_stats->grain_count, grain_stats->porosity, grain_stats->bulk_density,
+                          grain_stats->coordination_number, grain_stats->core_coordination_number,
+                          grain_stats->rattler_fraction);
+    }
   }
   text += fmt::format("particles: {}\nradius_mm: {:.1f}\nradius_spread: {:.2f}\nsphere_density: {:.0f}\n",
                       levelled_stats.particle_count, 1e3 * o.radius, o.radius_spread, o.sphere_density);
@@ -916,6 +984,16 @@ int run(const Options& o) {
                       le.closure_error(), max_ledger_closure);
   text += fmt::format("final_closure: {:.3e}\nmax_closure: {:.3e}\nsteps: {}\nwall_s: {:.1f}\nbed_wall_s: {:.1f}\n",
                       last.closure_error, sum.max_closure_error, steps_done, seconds, bed_seconds);
+  if (!face_motion.empty()) {
+    // Outward motion of the particles next to the floor and the four sides (box_face_motion).
+    std::string mean, largest;
+    for (const FaceMotion& f : face_motion) {
+      mean += fmt::format("{}{:.3f}", mean.empty() ? "" : ", ", 1e3 * f.mean_outward);
+      largest += fmt::format("{}{:.3f}", largest.empty() ? "" : ", ", 1e3 * f.max_outward);
+    }
+    text += fmt::format("box_face_outward_displacement_mean_mm: [{}]\nbox_face_outward_displacement_max_mm: [{}]\n",
+                        mean, largest);
+  }
   text += fmt::format("stopped: {}\n", stop_code == 0 ? std::string("no (ran to the end)") : stop_reason);
   std::printf("%s", text.c_str());
   std::printf("soil: %s, rolling friction %g (%s; pads %g)\n", o.bonds ? "bonded" : "unbonded", o.rolling_friction,
