@@ -179,6 +179,14 @@ run s8_d20_eq6_ep15_E10_random_r60   tj1_angle 0.060 1 0.05 1e-5 $TJ1
 # and penetration (the Table 1 rows: rigid against absorbing walls within the time-step scatter,
 # the impact's 70 ms being long against the bed's wave transit); the rebound a little slower.
 run s8_d20_eq6_ep15_E10_random_abs   tj1_angle 0.045 1 0.05 1e-5 $TJ1_SOIL
+# U5-U7, U4's checks (written after U1-U4: U1 85.3 kN at 5 ms, 102.5 mm; seed 2 87.6 kN, 128.5 mm;
+# R = 60 mm 100.8 kN, 110.3 mm; U4 80.2 kN, 106.0 mm). PREDICTIONS: U5 (seed 2 with absorbing
+# planes) within the U1/U2 scatter: 78-92 kN, 105-135 mm; U6 (half the step) within 3 % of U4 (the
+# CPU row: -0.2 % / +0.04 %); U7 (the flexible level) within 3 % of U4 in penetration (T11 against
+# T9: +2 %).
+run s8_d20_eq6_ep15_E10_random_abs_seed2    tj1_angle 0.045 2 0.05  1e-5 $TJ1_SOIL
+run s8_d20_eq6_ep15_E10_random_abs_dt025    tj1_angle 0.045 1 0.025 1e-5 $TJ1_SOIL
+run s8_d20_eq6_ep15_E10_random_abs_flexible tj1_angle 0.045 1 0.05  1e-5 $TJ1_SOIL --fidelity flexible --threads "$THREADS"
 # --- Session 7 rows (docs/validation.md, "Session 7: the first stage the test needs"); run only
 # them with ONLY=s7_. The test's report (80 kN at most on a leg, 90 mm, the 90 kN second stage
 # idle) bounds the first stage's stroke: the 57.7 kJ of touchdown plus M g times the descent must
@@ -233,7 +241,7 @@ run s7_r60_eq6_s200_random          primary 0.060 1 0.05 1e-5 --stage1-stroke 0.
 geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.4 "_d20"
 # T10 (~30 s) the 2.0 dimers at mu_r 0.5 (docs/validation.md, "Session 7: a clump soil on the drop":
 # 68.7 kN, 314 mm on the 0.8 m CPU bed, absorbing walls) on the Eq. 6 bed; rigid walls (the CUDA
-# backend refuses clumps with absorbing planes). PREDICTION: 60-72 kN, 270-330 mm (the spheres'
+# backend refused clumps with absorbing planes until 7ec2df7). PREDICTION: 60-72 kN, 270-330 mm (the spheres'
 # soils were 4-10 % shallower on this bed than on the 0.8 m one).
 run s7_d20_eq6_mu05            clump_d20 0.045 1 0.05 1e-5 --no-bonds --rigid-walls --grain dimer --member-spacing 2.0 \
   --rolling-friction 0.5 --rolling-model elastic_plastic
