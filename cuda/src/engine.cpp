@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <stdexcept>
 #include <utility>
 #include <vector>
@@ -76,6 +77,10 @@ class Engine final : public EngineBase {
   std::vector<CapsuleContactForce> capsule_contacts() const override;
   std::vector<Clump> read_clumps() const override;
   std::vector<ClumpBodyState> read_clump_body_states() const override;
+  /// The touching pairs' and plane contacts' springs and rolling torques (from the first
+  /// partner's slot, in the reference's order) and every particle's force and torque of the last
+  /// step, as the CPU reference gives them (docs/scene-format.md, "Contact history in frames").
+  std::optional<ContactHistory> read_contact_history() const override;
   std::size_t device_bytes() const override { return executor_->bytes_allocated(); }
   int neighbour_capacity() const override { return static_cast<int>(constants_.capacity); }
 
@@ -197,6 +202,25 @@ class Engine final : public EngineBase {
                        particle - clumps_.bodies[static_cast<std::size_t>(c)].first, c);
   }
   void check_halt(const DeviceControl& control, bool at_start);
+  /// The current neighbour rows on the host (contact_history's read-back and restore).
+  struct HostRows {
+    std::uint32_t parity = 0;
+    std::vector<std::uint32_t> count;
+    std::vector<std::uint32_t> index;
+    std::vector<Int2> ids;
+    std::vector<std::uint32_t> sorted_of;  ///< [identity] sorted index
+    std::vector<Real> history[3];
+    std::vector<Real> rolling[3];  ///< empty without the elastic-plastic rolling law
+  };
+  HostRows download_rows() const;
+  /// The slot of identity i's entry for partner identity j (or plane `plane` when j < 0), or -1.
+  std::int64_t find_slot(const HostRows& rows, std::int64_t i, std::int64_t j,
+                         std::int32_t plane) const;
+  /// Puts a restart's contact state into the slots by identity (the reference's
+  /// restore_contact_history: its rules and messages): before the set-up evaluation the springs
+  /// (both partners' slots, the second negated); after it (`with_forces`) the exact springs of
+  /// step N again, every other slot cleared, and the forces and torques of the free spheres.
+  void restore_contact_history(const ContactHistory& history, bool with_forces);
 
   Scene scene_;
   CudaTuning tuning_;
@@ -440,6 +464,9 @@ Engine<Real>::Engine(const Scene& input, const BackendOptions& options, const Cu
   // Setup as in the reference: build, then the forces at t = 0 (history advanced by 0, no kick).
   rebuild_until_it_fits();
   rebuilds_at_setup_ = read_control().rebuilds;
+  // A restart's springs enter the set-up evaluation; the exact state of step N and its forces are
+  // put back after it, as the reference does (docs/scene-format.md).
+  if (scene.contact_history) restore_contact_history(*scene.contact_history, false);
   for (;;) {
     executor_->initial_evaluation();
     DeviceControl control = read_control();
@@ -452,6 +479,7 @@ Engine<Real>::Engine(const Scene& input, const BackendOptions& options, const Cu
   initial_rates_[2] = r[kAccumulatedTermCount + kRollingRate];
   initial_rates_[3] = r[kAccumulatedTermCount + kWallPower];
   initial_rates_[4] = r[kAccumulatedTermCount + kBoundaryDampingRate];
+  if (scene.contact_history) restore_contact_history(*scene.contact_history, true);
   motion_in_flight_ = false;  // the downloads above waited for the first motion upload
 }
 
@@ -1771,6 +1799,251 @@ std::vector<ClumpBodyState> Engine<Real>::read_clump_body_states() const {
   std::vector<DeviceClumpBody> now(clumps_.bodies.size());
   executor_->download(now.data(), constants_.clumps.bodies, now.size() * sizeof(DeviceClumpBody));
   return clump_body_states(now);
+}
+
+template <typename Real>
+typename Engine<Real>::HostRows Engine<Real>::download_rows() const {
+  const DeviceControl control = current_control();
+  const std::size_t n = constants_.particle_count;
+  const std::size_t slots = static_cast<std::size_t>(constants_.capacity) * n;
+  const OrderedBuffer<Real>& o = a_.list[control.list_parity];
+  HostRows rows;
+  rows.parity = control.list_parity;
+  rows.count.resize(n);
+  rows.index.resize(slots);
+  rows.ids.resize(n);
+  rows.sorted_of.resize(n);
+  executor_->download(rows.count.data(), o.count, n * sizeof(std::uint32_t));
+  executor_->download(rows.index.data(), o.index, slots * sizeof(std::uint32_t));
+  executor_->download(rows.ids.data(), o.material_id, n * sizeof(Int2));
+  for (std::size_t k = 0; k < n; ++k) {
+    rows.sorted_of[static_cast<std::size_t>(rows.ids[k].y)] = static_cast<std::uint32_t>(k);
+  }
+  Real* const history[3] = {o.history_x, o.history_y, o.history_z};
+  Real* const rolling[3] = {o.rolling_x, o.rolling_y, o.rolling_z};
+  for (int d = 0; d < 3; ++d) {
+    rows.history[d].resize(slots);
+    executor_->download(rows.history[d].data(), history[d], slots * sizeof(Real));
+    if (constants_.rolling_history_enabled != 0) {
+      rows.rolling[d].resize(slots);
+      executor_->download(rows.rolling[d].data(), rolling[d], slots * sizeof(Real));
+    }
+  }
+  return rows;
+}
+
+template <typename Real>
+std::int64_t Engine<Real>::find_slot(const HostRows& rows, std::int64_t i, std::int64_t j,
+                                     std::int32_t plane) const {
+  const std::size_t n = constants_.particle_count;
+  const std::size_t k = rows.sorted_of[static_cast<std::size_t>(i)];
+  for (std::uint32_t e = 0; e < rows.count[k]; ++e) {
+    const std::size_t slot = static_cast<std::size_t>(e) * n + k;
+    const std::uint32_t entry = rows.index[slot];
+    const bool is_plane = (entry & kPlaneEntryBit) != 0u;
+    if (j < 0 ? is_plane && static_cast<std::int32_t>(entry & ~kPlaneEntryBit) == plane
+              : !is_plane && rows.ids[entry].y == j) {
+      return static_cast<std::int64_t>(slot);
+    }
+  }
+  return -1;
+}
+
+template <typename Real>
+std::optional<ContactHistory> Engine<Real>::read_contact_history() const {
+  const HostRows rows = download_rows();
+  const std::size_t n = constants_.particle_count;
+  const bool rolling = constants_.rolling_history_enabled != 0;
+  const auto at = [](const std::vector<Real>* v, std::size_t slot) {
+    return Vec3{static_cast<double>(v[0][slot]), static_cast<double>(v[1][slot]),
+                static_cast<double>(v[2][slot])};
+  };
+  const auto is_zero = [](Vec3 v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0; };
+  ContactHistory out;
+  // A row lists the partners of larger identity (ascending), then those of smaller identity, then
+  // the planes (ascending): walking the rows by identity gives the reference's order. A pair's
+  // state is its first partner's slot (the second holds the negation). Slots of contacts that are
+  // open, bonded or absorbing are cleared, so the nonzero ones are the contacts with state.
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = rows.sorted_of[i];
+    for (std::uint32_t e = 0; e < rows.count[k]; ++e) {
+      const std::size_t slot = static_cast<std::size_t>(e) * n + k;
+      const std::uint32_t entry = rows.index[slot];
+      const Vec3 xi = at(rows.history, slot);
+      const Vec3 m = rolling ? at(rows.rolling, slot) : Vec3{};
+      if (is_zero(xi) && is_zero(m)) continue;
+      if ((entry & kPlaneEntryBit) != 0u) {
+        out.walls.push_back({static_cast<std::int64_t>(i),
+                             static_cast<std::int32_t>(entry & ~kPlaneEntryBit), xi, m});
+      } else if (static_cast<std::size_t>(rows.ids[entry].y) > i) {
+        out.pairs.push_back({static_cast<std::int64_t>(i), rows.ids[entry].y, xi, m});
+      }
+    }
+  }
+  std::vector<Double4> force(n);
+  std::vector<Double4> torque(n);
+  executor_->download(force.data(), a_.force, n * sizeof(Double4));
+  executor_->download(torque.data(), a_.torque, n * sizeof(Double4));
+  out.force.resize(n);
+  out.torque.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto i = static_cast<std::size_t>(rows.ids[k].y);
+    out.force[i] = {force[k].x, force[k].y, force[k].z};
+    out.torque[i] = {torque[k].x, torque[k].y, torque[k].z};
+  }
+  return out;
+}
+
+template <typename Real>
+void Engine<Real>::restore_contact_history(const ContactHistory& h, bool with_forces) {
+  // The reference's rules and messages (reference_cpu/dem/contact_history_state.cpp).
+  const auto n = static_cast<std::int64_t>(constants_.particle_count);
+  const bool rolling = constants_.rolling_history_enabled != 0;
+  const std::string from = h.source.empty() ? std::string() : " (from " + h.source + ")";
+  const auto is_zero = [](Vec3 v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0; };
+  const auto no_rolling = [&](Vec3 m, const std::string& key) {
+    if (!rolling && !is_zero(m)) {
+      throw InvalidSceneError(
+          fmt::format("{} = ({}, {}, {}) is not zero, but no pair of this scene uses rolling_model "
+                      "elastic_plastic (the run that wrote it did)",
+                      key, m.x, m.y, m.z));
+    }
+  };
+  HostRows rows = download_rows();
+  const std::size_t slots = rows.index.size();
+  const auto put = [&](std::vector<Real>* v, std::int64_t slot, Vec3 value, double sign) {
+    const auto s = static_cast<std::size_t>(slot);
+    v[0][s] = static_cast<Real>(sign * value.x);
+    v[1][s] = static_cast<Real>(sign * value.y);
+    v[2][s] = static_cast<Real>(sign * value.z);
+  };
+  // After the set-up evaluation: whether it cleared each restored plane contact's slot (the
+  // contact does not touch), taken before every slot is cleared for the exact state of step N.
+  std::vector<bool> plane_contact_cleared(h.walls.size(), false);
+  if (with_forces) {
+    for (std::size_t k = 0; k < h.walls.size(); ++k) {
+      const ContactHistory::Wall& c = h.walls[k];
+      if (!(c.particle >= 0 && c.particle < n)) continue;  // refused below
+      const std::int64_t slot = find_slot(rows, c.particle, -1, c.plane);
+      if (slot < 0) continue;
+      const auto s = static_cast<std::size_t>(slot);
+      plane_contact_cleared[k] = rows.history[0][s] == Real(0) &&
+                                 rows.history[1][s] == Real(0) && rows.history[2][s] == Real(0);
+    }
+  }
+  // Before the set-up evaluation the rows are fresh (every slot zero); after it every spring the
+  // set-up gave is cleared, so the state is the records and zero elsewhere in both passes.
+  for (int d = 0; d < 3; ++d) {
+    rows.history[d].assign(slots, Real(0));
+    if (rolling) rows.rolling[d].assign(slots, Real(0));
+  }
+  std::vector<Double4> position;
+  if (with_forces) {
+    const DeviceControl control = current_control();
+    position.resize(static_cast<std::size_t>(n));
+    executor_->download(position.data(), a_.state[control.state_parity].position_radius,
+                        position.size() * sizeof(Double4));
+  }
+  for (std::size_t k = 0; k < h.pairs.size(); ++k) {
+    const ContactHistory::Pair& c = h.pairs[k];
+    const std::string key = fmt::format("contact_history.pairs[{}]{}", k, from);
+    if (!(c.particle_i >= 0 && c.particle_i < c.particle_j && c.particle_j < n)) {
+      throw InvalidSceneError(fmt::format("{} = ({}, {}) is not a pair i < j of the {} particles",
+                                          key, c.particle_i, c.particle_j, n));
+    }
+    no_rolling(c.rolling_torque, key + ".rolling_torque");
+    const std::int64_t slot_i = find_slot(rows, c.particle_i, c.particle_j, 0);
+    const std::int64_t slot_j = find_slot(rows, c.particle_j, c.particle_i, 0);
+    if (slot_i < 0 || slot_j < 0) {
+      throw InvalidSceneError(fmt::format(
+          "{} = ({}, {}): the particles are not neighbours here (farther apart than the skin), "
+          "so they cannot be in contact; the history does not belong to these particles",
+          key, c.particle_i, c.particle_j));
+    }
+    if (with_forces) {
+      // The set-up's positions are the run's of step N, bit for bit: a pair with state touches
+      // (the kernels' test, in double from the double positions).
+      const Double4& pi = position[rows.sorted_of[static_cast<std::size_t>(c.particle_i)]];
+      const Double4& pj = position[rows.sorted_of[static_cast<std::size_t>(c.particle_j)]];
+      SphereContactT<double> contact;
+      if (!sphere_sphere_contact(separation(position_of(pi), position_of(pj), constants_), pi.w,
+                                 pj.w, 1.0, 1.0, Vec3{}, Vec3{}, Vec3{}, Vec3{}, contact)) {
+        throw InvalidSceneError(fmt::format(
+            "{} = ({}, {}): the particles do not touch here, so the history does not belong to "
+            "these particles",
+            key, c.particle_i, c.particle_j));
+      }
+    }
+    // The second partner's slot holds the negation (its side of the same pair).
+    put(rows.history, slot_i, c.tangential_displacement, 1.0);
+    put(rows.history, slot_j, c.tangential_displacement, -1.0);
+    if (rolling) {
+      put(rows.rolling, slot_i, c.rolling_torque, 1.0);
+      put(rows.rolling, slot_j, c.rolling_torque, -1.0);
+    }
+  }
+  for (std::size_t k = 0; k < h.walls.size(); ++k) {
+    const ContactHistory::Wall& c = h.walls[k];
+    const std::string key = fmt::format("contact_history.walls[{}]{}", k, from);
+    if (!(c.particle >= 0 && c.particle < n)) {
+      throw InvalidSceneError(
+          fmt::format("{}: particle {} is not one of the {} particles", key, c.particle, n));
+    }
+    if (!(c.plane >= 0 && static_cast<std::size_t>(c.plane) < scene_.planes.size())) {
+      throw InvalidSceneError(fmt::format("{}: planes[{}] does not exist (the scene has {} planes)",
+                                          key, c.plane, scene_.planes.size()));
+    }
+    no_rolling(c.rolling_torque, key + ".rolling_torque");
+    const std::string& plane_name = scene_.planes[static_cast<std::size_t>(c.plane)].name;
+    const std::int64_t slot = find_slot(rows, c.particle, -1, c.plane);
+    if (slot < 0) {
+      throw InvalidSceneError(fmt::format(
+          "{}: particle {} is not near planes[{}] (\"{}\") here, so it cannot touch it; the "
+          "history does not belong to this scene",
+          key, c.particle, c.plane, plane_name));
+    }
+    // The set-up evaluation clears the spring of a plane contact that does not touch.
+    if (with_forces && !is_zero(c.tangential_displacement) && plane_contact_cleared[k]) {
+      throw InvalidSceneError(fmt::format(
+          "{}: particle {} does not touch planes[{}] (\"{}\") here, so the history does not "
+          "belong to this scene",
+          key, c.particle, c.plane, plane_name));
+    }
+    put(rows.history, slot, c.tangential_displacement, 1.0);
+    if (rolling) put(rows.rolling, slot, c.rolling_torque, 1.0);
+  }
+  const auto count = static_cast<std::int64_t>(h.force.size());
+  if (h.force_first < 0 || h.force_first + count > n || h.torque.size() != h.force.size()) {
+    throw InvalidSceneError(fmt::format(
+        "contact_history{}: forces of particles {} .. {} ({} torques) for a scene of {} particles",
+        from, h.force_first, h.force_first + count - 1, h.torque.size(), n));
+  }
+  const OrderedBuffer<Real>& o = a_.list[rows.parity];
+  Real* const history[3] = {o.history_x, o.history_y, o.history_z};
+  Real* const rolling_slots[3] = {o.rolling_x, o.rolling_y, o.rolling_z};
+  for (int d = 0; d < 3; ++d) {
+    executor_->upload(history[d], rows.history[d].data(), slots * sizeof(Real));
+    if (rolling) executor_->upload(rolling_slots[d], rows.rolling[d].data(), slots * sizeof(Real));
+  }
+  if (!with_forces) return;
+  const auto size = static_cast<std::size_t>(n);
+  std::vector<Double4> force(size);
+  std::vector<Double4> torque(size);
+  executor_->download(force.data(), a_.force, size * sizeof(Double4));
+  executor_->download(torque.data(), a_.torque, size * sizeof(Double4));
+  for (std::int64_t k = 0; k < count; ++k) {
+    const auto i = static_cast<std::size_t>(h.force_first + k);
+    // A clump member's loads enter its body's, which the set-up evaluated (not restored).
+    if (!clumps_.empty() && clumps_.clump_of[i] >= 0) continue;
+    const Vec3 f = h.force[static_cast<std::size_t>(k)];
+    const Vec3 t = h.torque[static_cast<std::size_t>(k)];
+    Double4& fk = force[rows.sorted_of[i]];
+    Double4& tk = torque[rows.sorted_of[i]];
+    fk = {f.x, f.y, f.z, fk.w};
+    tk = {t.x, t.y, t.z, tk.w};
+  }
+  executor_->upload(a_.force, force.data(), size * sizeof(Double4));
+  executor_->upload(a_.torque, torque.data(), size * sizeof(Double4));
 }
 
 template <typename Real>

@@ -209,13 +209,6 @@ Scene checked_scene(const Scene& input) {
   dem_setup::validate_clumps(scene);  // after the particles: it reads their arrays
   // The CPU reference restores a restart's contact history; the device lists do not take one
   // yet (docs/scene-format.md, "Contact history in frames").
-  if (scene.contact_history) {
-    throw BackendUnavailableError(
-        "CUDA backend: a restored contact history (particles: - from_run on a frame with a "
-        "contact_history group) is taken by the CPU reference only; restart on the CPU backend, "
-        "or set `contact_history: false` in the from_run entry to start the contacts without "
-        "history (the run then continues only approximately)");
-  }
   // Bonds, absorbing planes, triangle-mesh walls and capsule chains are validated where they are
   // set up (bond_setup.cpp, engine.cpp), with the reference's rules and messages.
   return scene;

@@ -189,19 +189,6 @@ TEST_P(SpecialCases, ScenesWithUnsupportedFeaturesAreRejectedByName) {
   }
 }
 
-/// A restart's contact history (Scene::contact_history, from_run on a CPU-written frame) is taken
-/// by the CPU reference only: the CUDA backend refuses it and names the way out.
-TEST_P(SpecialCases, ARestoredContactHistoryIsRefusedNamingTheWayOut) {
-  Scene scene = falling_column();
-  scene.contact_history = ContactHistory{};
-  try {
-    make_target(GetParam(), scene);
-    FAIL() << "a scene with a restored contact history was accepted";
-  } catch (const BackendUnavailableError& e) {
-    EXPECT_NE(std::string(e.what()).find("contact_history: false"), std::string::npos) << e.what();
-  }
-}
-
 TEST(CudaBackendAvailability, WithoutADeviceTheFactoryThrowsWithTheReason) {
   if (cuda_backend_usable()) GTEST_SKIP() << "a CUDA device is usable here";
   const std::string reason = cuda_backend_unavailable_reason();
