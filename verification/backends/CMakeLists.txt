@@ -79,3 +79,18 @@ if(TARGET touchdown_regolith)
                           touchdown_backend_test_support_device touchdown_regolith touchdown_warnings)
   endif()
 endif()
+
+# Contact history in run frames on the backend: its own frame restarts bitwise, frames cross
+# between the backend and the reference, bad histories refused (the scenes of
+# verification/io/contact_history_restart_test.cpp, through touchdown_io's run loop).
+if(TARGET touchdown_io AND TARGET touchdown_backends)
+  touchdown_add_test(NAME backend_contact_history_emulated_test
+                     SOURCES backend_contact_history_test.cpp
+                     LIBS touchdown_backend_test_support touchdown_io touchdown_backends fmt::fmt
+                     LABELS cpu)
+  if(TOUCHDOWN_HAVE_CUDA)
+    touchdown_add_test(NAME backend_contact_history_gpu_test SOURCES backend_contact_history_test.cpp
+                       LIBS touchdown_backend_test_support_device touchdown_io touchdown_backends
+                            fmt::fmt LABELS gpu)
+  endif()
+endif()
