@@ -131,6 +131,21 @@ def base_case(runs: dict, key: str, value: float) -> dict:
             if f"V_{k}_v4" in runs and runs[f"V_{k}_v4"]["complete"]}
 
 
+def mean_over_beds(runs: dict, other_beds: dict) -> dict:
+    """The cases run to the end on every bed, each quantity averaged over the beds."""
+    mean = {}
+    for case, first in runs.items():
+        same = [first] + [bed[case] for bed in other_beds.values() if case in bed]
+        if len(same) < 1 + len(other_beds) or not all(r["complete"] for r in same):
+            continue
+        averaged = dict(first)
+        for key, value in first.items():
+            if isinstance(value, float) and key != "value":
+                averaged[key] = sum(r[key] for r in same) / len(same)
+        mean[case] = averaged
+    return mean
+
+
 def paper_claims(runs: dict) -> list:
     """(claim, holds, evidence) for the paper's claims that this bed's runs can test."""
     def base_of(key: str, value: float) -> dict:
@@ -241,9 +256,12 @@ def main() -> int:
     for name, r in others.items():
         case, seed = name.rsplit("_seed", 1)
         other_beds.setdefault(seed, {})[case] = r
-    verdicts = {seed: {text: ok for text, ok, _ in paper_claims(bed)} for seed, bed in sorted(other_beds.items())}
+    verdicts = {f"bed seed {seed}": {text: ok for text, ok, _ in paper_claims(bed)}
+                for seed, bed in sorted(other_beds.items())}
+    if other_beds:
+        verdicts["mean of the beds"] = {text: ok for text, ok, _ in paper_claims(mean_over_beds(runs, other_beds))}
 
-    heads = "".join(f" bed seed {seed} |" for seed in verdicts)
+    heads = "".join(f" {label} |" for label in verdicts)
     lines += ["", f"| the paper's claim | first bed |{heads} evidence (first bed) |",
               "|---" * (3 + len(verdicts)) + "|"]
     for text, ok, evidence in claims:
