@@ -76,3 +76,16 @@ def test_a_falling_depth_is_reported_as_not_reproduced(tmp_path):
     runs, _ = trends.load(tmp_path, 0.8)
     verdict = {text: ok for text, ok, _ in trends.paper_claims(runs)}
     assert verdict["Fig. 15: the impact depth rises with the landing speed (4-0)"] is False
+
+
+def test_the_mean_of_the_beds_averages_and_drops_a_case_stopped_on_any_bed(tmp_path):
+    for v in (2, 3, 4):
+        write_ledger(tmp_path / f"trend_V_40_v{v}_ledger.csv", 10e3 * v, 0.1 * v, 0.3, 0.8)
+        write_ledger(tmp_path / f"trend_V_40_v{v}_seed2_ledger.csv", 10e3 * v, 0.1 * v + 0.02, 0.3,
+                     0.07 if v == 4 else 0.8)
+    runs, others = trends.load(tmp_path, 0.8)
+    beds = {"2": {name.rsplit("_seed", 1)[0]: r for name, r in others.items()}}
+    mean = trends.mean_over_beds(runs, beds)
+    assert set(mean) == {"V_40_v2", "V_40_v3"}  # v = 4 stopped on the second bed
+    assert mean["V_40_v2"]["depth_mm"] == pytest.approx(210.0)
+    assert mean["V_40_v2"]["value"] == 2.0
