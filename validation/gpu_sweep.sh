@@ -187,6 +187,16 @@ run s8_d20_eq6_ep15_E10_random_abs   tj1_angle 0.045 1 0.05 1e-5 $TJ1_SOIL
 run s8_d20_eq6_ep15_E10_random_abs_seed2    tj1_angle 0.045 2 0.05  1e-5 $TJ1_SOIL
 run s8_d20_eq6_ep15_E10_random_abs_dt025    tj1_angle 0.045 1 0.025 1e-5 $TJ1_SOIL
 run s8_d20_eq6_ep15_E10_random_abs_flexible tj1_angle 0.045 1 0.05  1e-5 $TJ1_SOIL --fidelity flexible --threads "$THREADS"
+# U8, U9: U4 on beds 3 and 4, the scatter between beds (written after U5: 106.0 against 135.6 mm).
+# PREDICTION: 80-88 kN at 5 ms, 100-140 mm.
+run s8_d20_eq6_ep15_E10_random_abs_seed3    tj1_angle 0.045 3 0.05  1e-5 $TJ1_SOIL
+run s8_d20_eq6_ep15_E10_random_abs_seed4    tj1_angle 0.045 4 0.05  1e-5 $TJ1_SOIL
+geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.25 "_random"
+# U10, U11: T9 (the Table 1 bonded soil, column-free bed, 0.2 m stage: 84.0 kN, 105.8 mm) on beds 2
+# and 3, the same scatter for the bonded soil. PREDICTION: 80-105 kN at 5 ms, 100-125 mm (the lattice
+# T1 and its seed 2: 83.0 / 102.0 kN, 117.0 / 114.0 mm).
+run s8_r45_eq6_s200_random_seed2    primary 0.045 2 0.05  1e-5 --stage1-stroke 0.2 --placement random
+run s8_r45_eq6_s200_random_seed3    primary 0.045 3 0.05  1e-5 --stage1-stroke 0.2 --placement random
 # --- Session 7 rows (docs/validation.md, "Session 7: the first stage the test needs"); run only
 # them with ONLY=s7_. The test's report (80 kN at most on a leg, 90 mm, the 90 kN second stage
 # idle) bounds the first stage's stroke: the 57.7 kJ of touchdown plus M g times the descent must

@@ -1,0 +1,87 @@
+backend: cuda-double (NVIDIA H100 80GB HBM3, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: bonded
+rolling_friction: 0
+rolling_model: constant_torque
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+grain: sphere
+placement: random
+particles: 221196
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.3982
+bulk_density: 824.4
+coordination: 5.137
+stage1_stroke_m: 0.200
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 628439
+absorbing: true
+fidelity: rigid_with_buffers
+time_step_s: 5.87249e-05
+step_fraction: 0.0500
+first_contact_s: 0.00223
+peak_leg_force_kN: 149.990
+peak_leg_force_time_s: 0.05690
+peak_leg_fz_kN: [149.930, 103.635, 82.114, 74.315]
+peak_total_force_kN: 368.078
+strut_contacts: true
+peak_strut_force_kN: [1.500, 0.000, 0.000, 0.000]
+peak_total_strut_force_kN: 1.500
+max_strut_contact_count: 1
+peak_buffer_force_kN: [386.358, 187.201, 50.000, 50.000]
+max_pad_penetration_mm: [95.95, 107.27, 105.40, 87.56]
+mean_max_pad_penetration_mm: 99.05
+final_mean_pad_penetration_mm: -4.78
+max_com_descent_mm: 273.72
+time_of_max_com_descent_s: 0.08034
+final_com_descent_mm: 141.57
+landing_time_s: 0.07816
+final_cabin_vz: 0.0700
+max_buffer_stroke_mm: [201.32, 201.13, 200.77, 196.11]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 100661.3
+lander_mechanical_end_J: 38665.4
+buffer_crush_work_J: 39744.0
+soil_dissipated_J: 22178.3
+soil_mechanical_gain_J: -1799.3
+soil_damping_J: 5345.4
+soil_friction_J: 12935.9
+bond_breakage_J: 2136.0
+bond_break_contact_J: 54.1
+boundary_absorbed_J: 1815.1
+broken_bonds: 1122
+max_particle_overlap_ratio_sampled: 0.406
+ledger_E0_J: 57512.9
+ledger_E1_J: 0.0
+ledger_E2_J: -4483.1
+ledger_E3_J: 39744.0
+ledger_E4_J: 22252.0
+ledger_E4_measured_J: 22251.1
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: 1.510e-05
+max_ledger_closure: 6.909e-05
+final_closure: -8.313e-07
+max_closure: 3.805e-06
+steps: 4258
+wall_s: 20.7
+bed_wall_s: 6.1
+stopped: no (ran to the end)

@@ -1,0 +1,87 @@
+backend: cuda-double (NVIDIA H100 80GB HBM3, CUDA Graphs)
+precision: double
+bond_modulus_Pa: 4.88e+07
+bond_poisson_ratio: 0.3000
+bond_radius_multiplier: 1.000
+bond_contact_in_parallel: false
+soil: bonded
+rolling_friction: 0
+rolling_model: constant_torque
+deposition_rolling_friction: 0
+pad_rolling_friction: 0
+levelled: true
+grain: sphere
+placement: random
+particles: 221858
+radius_mm: 45.0
+radius_spread: 0.10
+sphere_density: 1370
+bed_side_m: 8.730
+bed_depth_m: 1.940
+margin_m: 1.940
+porosity: 0.3981
+bulk_density: 824.6
+coordination: 5.143
+stage1_stroke_m: 0.200
+structures: 0
+structure_mass_damping_per_s: 0
+structure_stiffness_damping_s: 0
+structure_exchange: none
+threads: 1
+bonds: 630138
+absorbing: true
+fidelity: rigid_with_buffers
+time_step_s: 5.87248e-05
+step_fraction: 0.0500
+first_contact_s: 0.00282
+peak_leg_force_kN: 128.165
+peak_leg_force_time_s: 0.06941
+peak_leg_fz_kN: [75.198, 127.887, 87.132, 82.488]
+peak_total_force_kN: 345.055
+strut_contacts: true
+peak_strut_force_kN: [0.000, 0.000, 0.000, 0.000]
+peak_total_strut_force_kN: 0.000
+max_strut_contact_count: 0
+peak_buffer_force_kN: [50.000, 328.522, 133.891, 88.841]
+max_pad_penetration_mm: [113.05, 112.11, 102.25, 86.31]
+mean_max_pad_penetration_mm: 103.43
+final_mean_pad_penetration_mm: -4.22
+max_com_descent_mm: 275.92
+time_of_max_com_descent_s: 0.08221
+final_com_descent_mm: 139.64
+landing_time_s: 0.07940
+final_cabin_vz: 0.1198
+max_buffer_stroke_mm: [191.01, 201.27, 201.08, 201.04]
+lander_kinetic_start_J: 57512.9
+lander_mechanical_start_J: 101077.0
+lander_mechanical_end_J: 38994.6
+buffer_crush_work_J: 39500.5
+soil_dissipated_J: 22402.2
+soil_mechanical_gain_J: -1392.7
+soil_damping_J: 5403.3
+soil_friction_J: 13148.2
+bond_breakage_J: 2158.4
+bond_break_contact_J: 50.3
+boundary_absorbed_J: 1742.6
+broken_bonds: 1144
+max_particle_overlap_ratio_sampled: 0.474
+ledger_E0_J: 57512.9
+ledger_E1_J: 0.0
+ledger_E2_J: -4569.5
+ledger_E3_J: 39500.5
+ledger_E4_J: 22581.9
+ledger_E4_measured_J: 22579.1
+structure_strain_J: 0.00
+structure_kinetic_J: 0.00
+structure_damping_J: 0.00
+structure_frame_work_J: 0.00
+peak_structure_strain_J: 0.00
+time_of_peak_structure_strain_s: 0.00000
+final_ledger_closure: 4.780e-05
+max_ledger_closure: 7.689e-05
+final_closure: -2.633e-06
+max_closure: 4.235e-06
+steps: 4258
+wall_s: 20.6
+bed_wall_s: 6.0
+stopped: no (ran to the end)
