@@ -105,6 +105,8 @@ struct Options {
   std::string rolling_model = "constant_torque";
   bool bonds = true;
   bool absorbing = true;
+  /// Which box planes absorb (with `absorbing`): all (floor and four sides), floor, or sides.
+  std::string absorbing_planes = "all";
   /// Grain shape (as touchdown_triaxial): sphere (default), dimer or tetra clumps of the drawn
   /// radius, member centres member_spacing radii apart.
   std::string grain = "sphere";
@@ -441,6 +443,11 @@ std::vector<dem_setup::AbsorbingFace> unbonded_absorbing_faces(const Scene& soil
 /// absorbing planes' capture rule) moved out of the bed (against the plane's normal) by the end:
 /// an absorbing face has no static stiffness beyond its t = 0 reaction, so a sustained load makes
 /// it creep (docs/theory/boundaries.md); a rigid face shows only its contacts' extra overlap.
+bool is_absorbing(const Scene& soil, int plane) {
+  const std::vector<int>& a = soil.absorbing_boundary.planes;
+  return std::find(a.begin(), a.end(), plane) != a.end();
+}
+
 struct FaceMotion {
   int plane = -1;
   std::int64_t particles = 0;
@@ -699,7 +706,13 @@ int run(const Options& o) {
   if (o.absorbing) {
     // Wave speeds and density unset: the backends estimate them (Voigt) from the bonds, or for an
     // unbonded bed from its Hertz-Mindlin contacts at t = 0 (docs/theory/boundaries.md).
-    soil.absorbing_boundary.planes = {0, 1, 2, 3, 4};  // floor and the four sides
+    if (o.absorbing_planes == "floor") {
+      soil.absorbing_boundary.planes = {0};
+    } else if (o.absorbing_planes == "sides") {
+      soil.absorbing_boundary.planes = {1, 2, 3, 4};
+    } else {
+      soil.absorbing_boundary.planes = {0, 1, 2, 3, 4};  // floor and the four sides
+    }
   }
   soil.time.step = o.step_fraction * rayleigh_time_step(soil);
   const std::vector<dem_setup::AbsorbingFace> absorbing_faces = unbonded_absorbing_faces(soil, o);
@@ -747,7 +760,11 @@ int run(const Options& o) {
                        : "",
               o.mass, 100.0 * model.mass.leg_fraction(), o.speed, o.gravity,
               static_cast<long long>(landing.simulation().soil().read_bonds().size()),
-              o.absorbing ? "floor + 4 sides" : "none (rigid box)", soil.time.step, o.step_fraction,
+              !o.absorbing                     ? "none (rigid box)"
+              : o.absorbing_planes == "floor" ? "floor (rigid sides)"
+              : o.absorbing_planes == "sides" ? "4 sides (rigid floor)"
+                                              : "floor + 4 sides",
+              soil.time.step, o.step_fraction,
               o.duration);
 
   std::ofstream csv;
@@ -862,7 +879,7 @@ int run(const Options& o) {
     std::printf("box plane %d (\"%s\", %s): its %lld particles at t = 0 moved out of the bed by %.2f mm "
                 "on average, %.2f mm at most\n",
                 f.plane, soil.planes[static_cast<std::size_t>(f.plane)].name.c_str(),
-                o.absorbing ? "absorbing" : "rigid", static_cast<long long>(f.particles),
+                is_absorbing(soil, f.plane) ? "absorbing" : "rigid", static_cast<long long>(f.particles),
                 1e3 * f.mean_outward, 1e3 * f.max_outward);
   }
   const coupling::LandingSummary& sum = landing.summary();
@@ -930,16 +947,19 @@ int run(const Options& o) {
   text += fmt::format("bonds: {}\nabsorbing: {}\nfidelity: {}\ntime_step_s: {:.5e}\nstep_fraction: {:.4f}\n",
                       landing.simulation().soil().read_bonds().size(), o.absorbing, o.fidelity,
                       soil.time.step, o.step_fraction);
+  if (o.absorbing) text += fmt::format("absorbing_planes: {}\n", o.absorbing_planes);
   if (!absorbing_faces.empty()) {
-    // The absorbing planes' estimate for an unbonded soil (floor, x_min, x_max, y_min, y_max).
-    std::string cp, cs;
+    // The absorbing planes' estimate for an unbonded soil, in the order of absorbing_plane_names.
+    std::string names, cp, cs;
     for (const dem_setup::AbsorbingFace& f : absorbing_faces) {
+      names += fmt::format("{}{}", names.empty() ? "" : ", ", soil.planes[static_cast<std::size_t>(f.plane)].name);
       cp += fmt::format("{}{:.3f}", cp.empty() ? "" : ", ", f.p_wave_speed);
       cs += fmt::format("{}{:.3f}", cs.empty() ? "" : ", ", f.s_wave_speed);
     }
-    text += fmt::format("absorbing_wave_speeds_from: contacts\nabsorbing_bulk_density: {:.1f}\n"
+    text += fmt::format("absorbing_plane_names: [{}]\nabsorbing_wave_speeds_from: contacts\n"
+                        "absorbing_bulk_density: {:.1f}\n"
                         "absorbing_p_wave_speed_m_s: [{}]\nabsorbing_s_wave_speed_m_s: [{}]\n",
-                        absorbing_faces[0].bulk_density, cp, cs);
+                        names, absorbing_faces[0].bulk_density, cp, cs);
   }
   text += fmt::format("first_contact_s: {:.5f}\npeak_leg_force_kN: {:.3f}\npeak_leg_force_time_s: {:.5f}\n"
                       "peak_leg_fz_kN: [{:.3f}, {:.3f}, {:.3f}, {:.3f}]\npeak_total_force_kN: {:.3f}\n",
@@ -1043,6 +1063,10 @@ int main(int argc, char** argv) {
   app.add_option("--pad-rolling-friction", o.pad_rolling_friction,
                  "rolling friction of the lander-soil pair (default 0: the paper's Table 3 pair has none)");
   app.add_flag("!--rigid-walls", o.absorbing, "rigid box instead of absorbing floor and sides");
+  app.add_option("--absorbing-planes", o.absorbing_planes,
+                 "which box planes absorb: all (default: floor and four sides), floor (rigid sides) or sides "
+                 "(rigid floor); ignored with --rigid-walls")
+      ->check(CLI::IsMember({"all", "floor", "sides"}));
   app.add_option("--grain", o.grain,
                  "grain shape: sphere (default), dimer (2 spheres, aspect 1.5) or tetra (4 spheres on a regular "
                  "tetrahedron of edge r): rigid clumps of the drawn radius r (needs --no-bonds), as touchdown_triaxial")
