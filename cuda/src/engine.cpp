@@ -1927,8 +1927,8 @@ void Engine<Real>::restore_contact_history(const ContactHistory& h, bool with_fo
       const std::int64_t slot = find_slot(rows, c.particle, -1, c.plane);
       if (slot < 0) continue;
       const auto s = static_cast<std::size_t>(slot);
-      plane_contact_cleared[k] = rows.history[0][s] == Real(0) &&
-                                 rows.history[1][s] == Real(0) && rows.history[2][s] == Real(0);
+      plane_contact_cleared[k] = rows.history[0][s] == Real(0) && rows.history[1][s] == Real(0) &&
+                                 rows.history[2][s] == Real(0);
     }
   }
   // Before the set-up evaluation the rows are fresh (every slot zero); after it every spring the
