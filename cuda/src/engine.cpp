@@ -20,6 +20,7 @@
 #include "touchdown/contact/contact_geometry.hpp"
 #include "touchdown/contact/sphere_capsule_chain.hpp"
 #include "touchdown/contact/sphere_triangle.hpp"
+#include "touchdown/dem_setup/contact_history_rules.hpp"
 #include "touchdown/errors.hpp"
 #include "touchdown/stable_time_step.hpp"
 
@@ -216,8 +217,8 @@ class Engine final : public EngineBase {
   /// The slot of identity i's entry for partner identity j (or plane `plane` when j < 0), or -1.
   std::int64_t find_slot(const HostRows& rows, std::int64_t i, std::int64_t j,
                          std::int32_t plane) const;
-  /// Puts a restart's contact state into the slots by identity (the reference's
-  /// restore_contact_history: its rules and messages): before the set-up evaluation the springs
+  /// Puts a restart's contact state into the slots by identity (the rules and messages shared with
+  /// the reference, dem_setup::check_contact_history): before the set-up evaluation the springs
   /// (both partners' slots, the second negated); after it (`with_forces`) the exact springs of
   /// step N again, every other slot cleared, and the forces and torques of the free spheres.
   void restore_contact_history(const ContactHistory& history, bool with_forces);
@@ -1896,19 +1897,10 @@ std::optional<ContactHistory> Engine<Real>::read_contact_history() const {
 
 template <typename Real>
 void Engine<Real>::restore_contact_history(const ContactHistory& h, bool with_forces) {
-  // The reference's rules and messages (reference_cpu/dem/contact_history_state.cpp).
+  // The shared rules and messages (touchdown/dem_setup/contact_history_rules.hpp); the slots are
+  // this backend's.
   const auto n = static_cast<std::int64_t>(constants_.particle_count);
   const bool rolling = constants_.rolling_history_enabled != 0;
-  const std::string from = h.source.empty() ? std::string() : " (from " + h.source + ")";
-  const auto is_zero = [](Vec3 v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0; };
-  const auto no_rolling = [&](Vec3 m, const std::string& key) {
-    if (!rolling && !is_zero(m)) {
-      throw InvalidSceneError(
-          fmt::format("{} = ({}, {}, {}) is not zero, but no pair of this scene uses rolling_model "
-                      "elastic_plastic (the run that wrote it did)",
-                      key, m.x, m.y, m.z));
-    }
-  };
   HostRows rows = download_rows();
   const std::size_t slots = rows.index.size();
   const auto put = [&](std::vector<Real>* v, std::int64_t slot, Vec3 value, double sign) {
@@ -1917,26 +1909,6 @@ void Engine<Real>::restore_contact_history(const ContactHistory& h, bool with_fo
     v[1][s] = static_cast<Real>(sign * value.y);
     v[2][s] = static_cast<Real>(sign * value.z);
   };
-  // After the set-up evaluation: whether it cleared each restored plane contact's slot (the
-  // contact does not touch), taken before every slot is cleared for the exact state of step N.
-  std::vector<bool> plane_contact_cleared(h.walls.size(), false);
-  if (with_forces) {
-    for (std::size_t k = 0; k < h.walls.size(); ++k) {
-      const ContactHistory::Wall& c = h.walls[k];
-      if (!(c.particle >= 0 && c.particle < n)) continue;  // refused below
-      const std::int64_t slot = find_slot(rows, c.particle, -1, c.plane);
-      if (slot < 0) continue;
-      const auto s = static_cast<std::size_t>(slot);
-      plane_contact_cleared[k] = rows.history[0][s] == Real(0) && rows.history[1][s] == Real(0) &&
-                                 rows.history[2][s] == Real(0);
-    }
-  }
-  // Before the set-up evaluation the rows are fresh (every slot zero); after it every spring the
-  // set-up gave is cleared, so the state is the records and zero elsewhere in both passes.
-  for (int d = 0; d < 3; ++d) {
-    rows.history[d].assign(slots, Real(0));
-    if (rolling) rows.rolling[d].assign(slots, Real(0));
-  }
   std::vector<Double4> position;
   if (with_forces) {
     const DeviceControl control = current_control();
@@ -1944,36 +1916,49 @@ void Engine<Real>::restore_contact_history(const ContactHistory& h, bool with_fo
     executor_->download(position.data(), a_.state[control.state_parity].position_radius,
                         position.size() * sizeof(Double4));
   }
-  for (std::size_t k = 0; k < h.pairs.size(); ++k) {
-    const ContactHistory::Pair& c = h.pairs[k];
-    const std::string key = fmt::format("contact_history.pairs[{}]{}", k, from);
-    if (!(c.particle_i >= 0 && c.particle_i < c.particle_j && c.particle_j < n)) {
-      throw InvalidSceneError(fmt::format("{} = ({}, {}) is not a pair i < j of the {} particles",
-                                          key, c.particle_i, c.particle_j, n));
+  /// The rows' answers to the rules, taken from the set-up's slots (before they are replaced).
+  class SlotContacts final : public dem_setup::ContactHistoryLists {
+   public:
+    SlotContacts(const Engine& engine, const HostRows& slot_rows,
+                 const std::vector<Double4>& positions)
+        : engine_(engine), rows_(slot_rows), position_(positions) {}
+    bool are_neighbours(std::int64_t i, std::int64_t j) const override {
+      return engine_.find_slot(rows_, i, j, 0) >= 0 && engine_.find_slot(rows_, j, i, 0) >= 0;
     }
-    no_rolling(c.rolling_torque, key + ".rolling_torque");
-    const std::int64_t slot_i = find_slot(rows, c.particle_i, c.particle_j, 0);
-    const std::int64_t slot_j = find_slot(rows, c.particle_j, c.particle_i, 0);
-    if (slot_i < 0 || slot_j < 0) {
-      throw InvalidSceneError(fmt::format(
-          "{} = ({}, {}): the particles are not neighbours here (farther apart than the skin), "
-          "so they cannot be in contact; the history does not belong to these particles",
-          key, c.particle_i, c.particle_j));
-    }
-    if (with_forces) {
+    bool touch(std::int64_t i, std::int64_t j) const override {
       // The set-up's positions are the run's of step N, bit for bit: a pair with state touches
       // (the kernels' test, in double from the double positions).
-      const Double4& pi = position[rows.sorted_of[static_cast<std::size_t>(c.particle_i)]];
-      const Double4& pj = position[rows.sorted_of[static_cast<std::size_t>(c.particle_j)]];
+      const Double4& pi = position_[rows_.sorted_of[static_cast<std::size_t>(i)]];
+      const Double4& pj = position_[rows_.sorted_of[static_cast<std::size_t>(j)]];
       SphereContactT<double> contact;
-      if (!sphere_sphere_contact(separation(position_of(pi), position_of(pj), constants_), pi.w,
-                                 pj.w, 1.0, 1.0, Vec3{}, Vec3{}, Vec3{}, Vec3{}, contact)) {
-        throw InvalidSceneError(fmt::format(
-            "{} = ({}, {}): the particles do not touch here, so the history does not belong to "
-            "these particles",
-            key, c.particle_i, c.particle_j));
-      }
+      return sphere_sphere_contact(separation(position_of(pi), position_of(pj), engine_.constants_),
+                                   pi.w, pj.w, 1.0, 1.0, Vec3{}, Vec3{}, Vec3{}, Vec3{}, contact);
     }
+    bool is_near_plane(std::int64_t particle, std::int32_t plane) const override {
+      return engine_.find_slot(rows_, particle, -1, plane) >= 0;
+    }
+    bool plane_spring_cleared(std::int64_t particle, std::int32_t plane) const override {
+      const auto s = static_cast<std::size_t>(engine_.find_slot(rows_, particle, -1, plane));
+      return rows_.history[0][s] == Real(0) && rows_.history[1][s] == Real(0) &&
+             rows_.history[2][s] == Real(0);
+    }
+
+   private:
+    const Engine& engine_;
+    const HostRows& rows_;
+    const std::vector<Double4>& position_;
+  };
+  dem_setup::check_contact_history(h, n, scene_.planes, rolling, with_forces,
+                                   SlotContacts(*this, rows, position));
+  // Before the set-up evaluation the rows are fresh (every slot zero); after it every spring the
+  // set-up gave is cleared, so the state is the records and zero elsewhere in both passes.
+  for (int d = 0; d < 3; ++d) {
+    rows.history[d].assign(slots, Real(0));
+    if (rolling) rows.rolling[d].assign(slots, Real(0));
+  }
+  for (const ContactHistory::Pair& c : h.pairs) {
+    const std::int64_t slot_i = find_slot(rows, c.particle_i, c.particle_j, 0);
+    const std::int64_t slot_j = find_slot(rows, c.particle_j, c.particle_i, 0);
     // The second partner's slot holds the negation (its side of the same pair).
     put(rows.history, slot_i, c.tangential_displacement, 1.0);
     put(rows.history, slot_j, c.tangential_displacement, -1.0);
@@ -1982,42 +1967,12 @@ void Engine<Real>::restore_contact_history(const ContactHistory& h, bool with_fo
       put(rows.rolling, slot_j, c.rolling_torque, -1.0);
     }
   }
-  for (std::size_t k = 0; k < h.walls.size(); ++k) {
-    const ContactHistory::Wall& c = h.walls[k];
-    const std::string key = fmt::format("contact_history.walls[{}]{}", k, from);
-    if (!(c.particle >= 0 && c.particle < n)) {
-      throw InvalidSceneError(
-          fmt::format("{}: particle {} is not one of the {} particles", key, c.particle, n));
-    }
-    if (!(c.plane >= 0 && static_cast<std::size_t>(c.plane) < scene_.planes.size())) {
-      throw InvalidSceneError(fmt::format("{}: planes[{}] does not exist (the scene has {} planes)",
-                                          key, c.plane, scene_.planes.size()));
-    }
-    no_rolling(c.rolling_torque, key + ".rolling_torque");
-    const std::string& plane_name = scene_.planes[static_cast<std::size_t>(c.plane)].name;
+  for (const ContactHistory::Wall& c : h.walls) {
     const std::int64_t slot = find_slot(rows, c.particle, -1, c.plane);
-    if (slot < 0) {
-      throw InvalidSceneError(fmt::format(
-          "{}: particle {} is not near planes[{}] (\"{}\") here, so it cannot touch it; the "
-          "history does not belong to this scene",
-          key, c.particle, c.plane, plane_name));
-    }
-    // The set-up evaluation clears the spring of a plane contact that does not touch.
-    if (with_forces && !is_zero(c.tangential_displacement) && plane_contact_cleared[k]) {
-      throw InvalidSceneError(fmt::format(
-          "{}: particle {} does not touch planes[{}] (\"{}\") here, so the history does not "
-          "belong to this scene",
-          key, c.particle, c.plane, plane_name));
-    }
     put(rows.history, slot, c.tangential_displacement, 1.0);
     if (rolling) put(rows.rolling, slot, c.rolling_torque, 1.0);
   }
   const auto count = static_cast<std::int64_t>(h.force.size());
-  if (h.force_first < 0 || h.force_first + count > n || h.torque.size() != h.force.size()) {
-    throw InvalidSceneError(fmt::format(
-        "contact_history{}: forces of particles {} .. {} ({} torques) for a scene of {} particles",
-        from, h.force_first, h.force_first + count - 1, h.torque.size(), n));
-  }
   const OrderedBuffer<Real>& o = a_.list[rows.parity];
   Real* const history[3] = {o.history_x, o.history_y, o.history_z};
   Real* const rolling_slots[3] = {o.rolling_x, o.rolling_y, o.rolling_z};
@@ -2033,8 +1988,7 @@ void Engine<Real>::restore_contact_history(const ContactHistory& h, bool with_fo
   executor_->download(torque.data(), a_.torque, size * sizeof(Double4));
   for (std::int64_t k = 0; k < count; ++k) {
     const auto i = static_cast<std::size_t>(h.force_first + k);
-    // A clump member's loads enter its body's, which the set-up evaluated (not restored).
-    if (!clumps_.empty() && clumps_.clump_of[i] >= 0) continue;
+    if (!dem_setup::takes_restored_loads(clumps_.clump_of, i)) continue;
     const Vec3 f = h.force[static_cast<std::size_t>(k)];
     const Vec3 t = h.torque[static_cast<std::size_t>(k)];
     Double4& fk = force[rows.sorted_of[i]];

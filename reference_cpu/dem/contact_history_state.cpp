@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "cpu_dem_simulation.hpp"
+#include "touchdown/dem_setup/contact_history_rules.hpp"
 
 namespace touchdown::reference_cpu {
 
@@ -43,114 +44,85 @@ std::optional<ContactHistory> CpuDemSimulation::read_contact_history() const {
   return out;
 }
 
-void CpuDemSimulation::restore_contact_history(const ContactHistory& h, bool with_forces) {
-  const auto n = static_cast<std::int64_t>(position_.size());
-  const bool rolling = rolling_history_enabled_;
-  const std::string from = h.source.empty() ? std::string() : " (from " + h.source + ")";
-  const auto no_rolling = [&](Vec3 m, const std::string& key) {
-    if (!rolling && !is_zero(m)) {
-      throw InvalidSceneError(
-          fmt::format("{} = ({}, {}, {}) is not zero, but no pair of this scene uses rolling_model "
-                      "elastic_plastic (the run that wrote it did)",
-                      key, m.x, m.y, m.z));
+namespace {
+
+/// The pair and wall lists' answers to the shared rules
+/// (touchdown/dem_setup/contact_history_rules.hpp).
+class ListedContacts final : public dem_setup::ContactHistoryLists {
+ public:
+  ListedContacts(const PairList& pairs, const WallList& walls,
+                 const std::vector<PairContribution>& contributions)
+      : pairs_(pairs), walls_(walls), contributions_(contributions) {}
+  /// The slot of pair (i, j) in i's row, or -1.
+  std::int32_t pair_slot(std::int64_t i, std::int64_t j) const {
+    std::int32_t found = -1;
+    const auto row = static_cast<std::size_t>(i);
+    for (std::int32_t p = pairs_.row_start[row]; p < pairs_.row_start[row + 1]; ++p) {
+      if (pairs_.partner[static_cast<std::size_t>(p)] == j) found = p;
     }
-  };
+    return found;
+  }
+  /// The slot of the particle's contact with plane `plane`, or -1.
+  std::int32_t wall_slot(std::int64_t particle, std::int32_t plane) const {
+    std::int32_t found = -1;
+    const auto row = static_cast<std::size_t>(particle);
+    for (std::int32_t w = walls_.row_start[row]; w < walls_.row_start[row + 1]; ++w) {
+      if (walls_.plane[static_cast<std::size_t>(w)] == plane) found = w;
+    }
+    return found;
+  }
+  bool are_neighbours(std::int64_t i, std::int64_t j) const override {
+    return pair_slot(i, j) >= 0;
+  }
+  bool touch(std::int64_t i, std::int64_t j) const override {
+    return contributions_[static_cast<std::size_t>(pair_slot(i, j))].overlap > 0.0;
+  }
+  bool is_near_plane(std::int64_t particle, std::int32_t plane) const override {
+    return wall_slot(particle, plane) >= 0;
+  }
+  bool plane_spring_cleared(std::int64_t particle, std::int32_t plane) const override {
+    return is_zero(walls_.history[static_cast<std::size_t>(wall_slot(particle, plane))]);
+  }
+
+ private:
+  const PairList& pairs_;
+  const WallList& walls_;
+  const std::vector<PairContribution>& contributions_;
+};
+
+}  // namespace
+
+void CpuDemSimulation::restore_contact_history(const ContactHistory& h, bool with_forces) {
+  const bool rolling = rolling_history_enabled_;
+  const ListedContacts lists(pairs_, walls_, contributions_);
+  // The rules ask for the set-up's springs (a plane contact it cleared does not touch), so they
+  // come before the springs are replaced.
+  dem_setup::check_contact_history(h, static_cast<std::int64_t>(position_.size()), planes_, rolling,
+                                   with_forces, lists);
   // After the set-up evaluation the state of step N is the records and zero elsewhere: the
   // set-up may have given a spring to a contact that had none (its Coulomb cap from full-step
-  // damping), so every spring is cleared first. The plane contacts' touch check needs the set-up's
-  // springs, so it is taken before.
-  std::vector<bool> plane_contact_cleared;
+  // damping), so every spring is cleared first.
   if (with_forces) {
-    plane_contact_cleared.resize(h.walls.size());
-    for (std::size_t k = 0; k < h.walls.size(); ++k) {
-      const ContactHistory::Wall& c = h.walls[k];
-      if (!(c.particle >= 0 && c.particle < n)) continue;  // refused below
-      const auto i = static_cast<std::size_t>(c.particle);
-      for (std::int32_t w = walls_.row_start[i]; w < walls_.row_start[i + 1]; ++w) {
-        if (walls_.plane[static_cast<std::size_t>(w)] == c.plane) {
-          plane_contact_cleared[k] = is_zero(walls_.history[static_cast<std::size_t>(w)]);
-        }
-      }
-    }
     std::fill(pairs_.history.begin(), pairs_.history.end(), Vec3{});
     std::fill(pairs_.rolling_history.begin(), pairs_.rolling_history.end(), Vec3{});
     std::fill(walls_.history.begin(), walls_.history.end(), Vec3{});
     std::fill(walls_.rolling_history.begin(), walls_.rolling_history.end(), Vec3{});
   }
-  for (std::size_t k = 0; k < h.pairs.size(); ++k) {
-    const ContactHistory::Pair& c = h.pairs[k];
-    const std::string key = fmt::format("contact_history.pairs[{}]{}", k, from);
-    if (!(c.particle_i >= 0 && c.particle_i < c.particle_j && c.particle_j < n)) {
-      throw InvalidSceneError(fmt::format("{} = ({}, {}) is not a pair i < j of the {} particles",
-                                          key, c.particle_i, c.particle_j, n));
-    }
-    no_rolling(c.rolling_torque, key + ".rolling_torque");
-    const auto i = static_cast<std::size_t>(c.particle_i);
-    std::int32_t found = -1;
-    for (std::int32_t p = pairs_.row_start[i]; p < pairs_.row_start[i + 1]; ++p) {
-      if (pairs_.partner[static_cast<std::size_t>(p)] == c.particle_j) found = p;
-    }
-    if (found < 0) {
-      throw InvalidSceneError(fmt::format(
-          "{} = ({}, {}): the particles are not neighbours here (farther apart than the skin), "
-          "so they cannot be in contact; the history does not belong to these particles",
-          key, c.particle_i, c.particle_j));
-    }
-    // After the set-up evaluation (same positions as the run at step N, bit for bit): a pair
-    // that carried state then touches now.
-    if (with_forces && !(contributions_[static_cast<std::size_t>(found)].overlap > 0.0)) {
-      throw InvalidSceneError(fmt::format(
-          "{} = ({}, {}): the particles do not touch here, so the history does not belong to "
-          "these particles",
-          key, c.particle_i, c.particle_j));
-    }
-    pairs_.history[static_cast<std::size_t>(found)] = c.tangential_displacement;
-    if (rolling) pairs_.rolling_history[static_cast<std::size_t>(found)] = c.rolling_torque;
+  for (const ContactHistory::Pair& c : h.pairs) {
+    const auto found = static_cast<std::size_t>(lists.pair_slot(c.particle_i, c.particle_j));
+    pairs_.history[found] = c.tangential_displacement;
+    if (rolling) pairs_.rolling_history[found] = c.rolling_torque;
   }
-  for (std::size_t k = 0; k < h.walls.size(); ++k) {
-    const ContactHistory::Wall& c = h.walls[k];
-    const std::string key = fmt::format("contact_history.walls[{}]{}", k, from);
-    if (!(c.particle >= 0 && c.particle < n)) {
-      throw InvalidSceneError(
-          fmt::format("{}: particle {} is not one of the {} particles", key, c.particle, n));
-    }
-    if (!(c.plane >= 0 && static_cast<std::size_t>(c.plane) < planes_.size())) {
-      throw InvalidSceneError(fmt::format("{}: planes[{}] does not exist (the scene has {} planes)",
-                                          key, c.plane, planes_.size()));
-    }
-    no_rolling(c.rolling_torque, key + ".rolling_torque");
-    const auto i = static_cast<std::size_t>(c.particle);
-    std::int32_t found = -1;
-    for (std::int32_t w = walls_.row_start[i]; w < walls_.row_start[i + 1]; ++w) {
-      if (walls_.plane[static_cast<std::size_t>(w)] == c.plane) found = w;
-    }
-    if (found < 0) {
-      throw InvalidSceneError(fmt::format(
-          "{}: particle {} is not near planes[{}] (\"{}\") here, so it cannot touch it; the "
-          "history does not belong to this scene",
-          key, c.particle, c.plane, planes_[static_cast<std::size_t>(c.plane)].name));
-    }
-    // The set-up evaluation clears the spring of a plane contact that does not touch.
-    if (with_forces && !is_zero(c.tangential_displacement) && plane_contact_cleared[k]) {
-      throw InvalidSceneError(fmt::format(
-          "{}: particle {} does not touch planes[{}] (\"{}\") here, so the history does not "
-          "belong to this scene",
-          key, c.particle, c.plane, planes_[static_cast<std::size_t>(c.plane)].name));
-    }
-    walls_.history[static_cast<std::size_t>(found)] = c.tangential_displacement;
-    if (rolling) walls_.rolling_history[static_cast<std::size_t>(found)] = c.rolling_torque;
-  }
-  const auto count = static_cast<std::int64_t>(h.force.size());
-  if (h.force_first < 0 || h.force_first + count > n || h.torque.size() != h.force.size()) {
-    throw InvalidSceneError(fmt::format(
-        "contact_history{}: forces of particles {} .. {} ({} torques) for a scene of {} particles",
-        from, h.force_first, h.force_first + count - 1, h.torque.size(), n));
+  for (const ContactHistory::Wall& c : h.walls) {
+    const auto found = static_cast<std::size_t>(lists.wall_slot(c.particle, c.plane));
+    walls_.history[found] = c.tangential_displacement;
+    if (rolling) walls_.rolling_history[found] = c.rolling_torque;
   }
   if (!with_forces) return;
+  const auto count = static_cast<std::int64_t>(h.force.size());
   for (std::int64_t k = 0; k < count; ++k) {
     const auto i = static_cast<std::size_t>(h.force_first + k);
-    // A clump member's loads enter its body's, which the set-up evaluated (not restored).
-    if (!clump_of_.empty() && clump_of_[i] >= 0) continue;
+    if (!dem_setup::takes_restored_loads(clump_of_, i)) continue;
     force_[i] = h.force[static_cast<std::size_t>(k)];
     torque_[i] = h.torque[static_cast<std::size_t>(k)];
   }

@@ -1,3 +1,7 @@
+# The shared rules of a restart's contact history (both backends call them): each refusal and
+# its message, with a stand-in for the backend's lists.
+touchdown_add_test(NAME dem_contact_history_rules_test SOURCES contact_history_rules_test.cpp
+                   LIBS touchdown_dem_setup)
 # Verification of the CPU reference DEM against closed-form and published answers
 # (docs/verification/dem.md).
 if(NOT TARGET touchdown_cpu_dem)
