@@ -159,8 +159,8 @@ class Backend {
   virtual std::vector<ClumpBodyState> read_clump_body_states() const { return {}; }
   /// The contacts' state now (tangential springs, elastic-plastic rolling torques, the particles'
   /// forces and torques of the last step; contact_history.hpp), which a restart gives back as
-  /// Scene::contact_history to continue bitwise. Backends without it (the CUDA backend) return
-  /// none: run files then have no contact_history group.
+  /// Scene::contact_history to continue bitwise. The CPU reference and the CUDA backend give it;
+  /// a backend without it returns none: run files then have no contact_history group.
   virtual std::optional<ContactHistory> read_contact_history() const { return std::nullopt; }
   /// Changes the translation velocity of plane `plane` (index into Scene::planes), m/s: from the
   /// next step on the plane moves on from its current position at `velocity` (the position stays

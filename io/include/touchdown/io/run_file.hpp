@@ -30,7 +30,7 @@
 ///                               (centre_of_mass, body_orientation, centre_velocity,
 ///                               angular_momentum), and member_clump (N, int32, -1 free): what
 ///                               a restart restores (docs/scene-format.md#clumps-in-frames)
-///         contact_history/      (runs on the CPU reference) attrs layout_version, pair_count,
+///         contact_history/      (runs of either backend) attrs layout_version, pair_count,
 ///                               wall_count; the contacts that carry state, ascending:
 ///           pairs (P x 2, int64)  pair_tangential_displacement (P x 3, m)
 ///           pair_rolling_torque (P x 3, N m, on i)  wall_particle (W, int64)  wall_plane (W,
