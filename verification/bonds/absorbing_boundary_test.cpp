@@ -179,7 +179,7 @@ TEST(AbsorbingBoundary, KeepsASettledColumnInStaticEquilibrium) {
   };
   const double on_rigid_floor = largest_displacement(scene);
   scene.absorbing_boundary.planes = {0};
-  scene.absorbing_boundary.bulk_density = 520.0;  // given: an unbonded column has no Voigt estimate
+  scene.absorbing_boundary.bulk_density = 520.0;  // given, so the case is independent of the estimate
   scene.absorbing_boundary.p_wave_speed = 100.0;
   scene.absorbing_boundary.s_wave_speed = 60.0;
   const double on_absorbing_floor = largest_displacement(scene);
