@@ -4,6 +4,7 @@
 
 #include "touchdown/clump_pose.hpp"
 #include "touchdown/dem_setup/clump_body_state.hpp"
+#include "touchdown/dem_setup/clump_mass_shares.hpp"
 #include "touchdown/reference_cpu/clump_mass_properties.hpp"
 
 namespace touchdown::cuda_dem {
@@ -90,19 +91,7 @@ HostClumps make_host_clumps(const Scene& scene) {
 
 std::vector<double> clump_mass_shares(const HostClumps& clumps, const std::vector<double>& masses,
                                       const std::vector<double>& radius) {
-  std::vector<double> out = masses;
-  for (const DeviceClumpBody& body : clumps.bodies) {
-    double sum = 0.0;
-    for (std::int32_t k = 0; k < body.count; ++k) {
-      const double r = radius[static_cast<std::size_t>(body.first + k)];
-      sum += r * r * r;
-    }
-    for (std::int32_t k = 0; k < body.count; ++k) {
-      const auto i = static_cast<std::size_t>(body.first + k);
-      out[i] = body.mass * (radius[i] * radius[i] * radius[i] / sum);
-    }
-  }
-  return out;
+  return dem_setup::clump_mass_shares(masses, radius, clumps.bodies);
 }
 
 PlacedMember place_member(const DeviceClumpBody& body, const Vec3& body_offset) {

@@ -29,10 +29,10 @@ struct HostClumps {
 /// the union mass properties refuse.
 HostClumps make_host_clumps(const Scene& scene);
 
-/// Each particle's share of the bed's mass for the absorbing planes' bulk density (the
-/// reference's CpuDemSimulation::mass_shares, the same operations): a clump member's part of its
-/// clump's, M r_k^3 / sum r^3, so that a clump counts once. Only for the clump members: call it
-/// with clumps, after make_host_clumps; a free sphere's entry is its own sphere mass, `masses`.
+/// Each particle's share of the bed's mass for the absorbing planes' bulk density
+/// (dem_setup::clump_mass_shares, the reference's too): a clump member's part of its clump's,
+/// M r_k^3 / sum r^3, so that a clump counts once. Only for the clump members: call it with
+/// clumps, after make_host_clumps; a free sphere's entry is its own sphere mass, `masses`.
 std::vector<double> clump_mass_shares(const HostClumps& clumps, const std::vector<double>& masses,
                                       const std::vector<double>& radius);
 

@@ -8,6 +8,7 @@
 
 #include "cpu_dem_simulation.hpp"
 #include "touchdown/dem_setup/clump_body_state.hpp"
+#include "touchdown/dem_setup/clump_mass_shares.hpp"
 #include "touchdown/reference_cpu/clump_mass_properties.hpp"
 
 namespace touchdown {
@@ -140,19 +141,7 @@ void CpuDemSimulation::set_up_clumps(const Scene& scene) {
 }
 
 std::vector<double> CpuDemSimulation::mass_shares() const {
-  std::vector<double> out = mass_;
-  for (const ClumpBody& body : clump_bodies_) {
-    double sum = 0.0;
-    for (std::int32_t k = 0; k < body.count; ++k) {
-      const double r = radius_[static_cast<std::size_t>(body.first + k)];
-      sum += r * r * r;
-    }
-    for (std::int32_t k = 0; k < body.count; ++k) {
-      const auto i = static_cast<std::size_t>(body.first + k);
-      out[i] = body.mass * (radius_[i] * radius_[i] * radius_[i] / sum);
-    }
-  }
-  return out;
+  return dem_setup::clump_mass_shares(mass_, radius_, clump_bodies_);
 }
 
 void CpuDemSimulation::place_members(const ClumpBody& body) {

@@ -24,13 +24,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <bit>
 #include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "../io/contact_history_scenes.hpp"
 #include "../io/run_to_file.hpp"
 #include "backend_compare.hpp"
 #include "backend_targets.hpp"
@@ -46,6 +46,12 @@ using io::load_scene_text;
 using io::read_run_frame;
 using io::RunFrame;
 using io::SceneFile;
+using io::test::history_first_scene;
+using io::test::history_materials;
+using io::test::history_restart_scene;
+using io::test::history_time_text;
+using io::test::is_zero;
+using io::test::same_bits;
 
 fs::path fresh_folder(const std::string& name) {
   struct Cleanup {
@@ -63,58 +69,6 @@ fs::path fresh_folder(const std::string& name) {
   return p;
 }
 
-bool same_bits(double a, double b) {
-  return std::bit_cast<std::uint64_t>(a) == std::bit_cast<std::uint64_t>(b);
-}
-bool same_bits(Vec3 a, Vec3 b) {
-  return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
-}
-bool is_zero(Vec3 v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0; }
-
-/// Materials and the box (verification/io/contact_history_restart_test.cpp): `rolling` adds the
-/// elastic-plastic rolling law with mu_r 0.5.
-std::string materials(bool rolling) {
-  const std::string law = rolling ? ", rolling_friction: 0.5, rolling_model: elastic_plastic" : "";
-  return fmt::format(R"(schema_version: 1
-materials:
-  grain: {{youngs_modulus: 1.0e7, poisson_ratio: 0.3, density: 2500, restitution: 0.35, friction: 0.44{0}}}
-  wall: {{youngs_modulus: 1.0e8, poisson_ratio: 0.3, density: 7800, restitution: 0.35, friction: 0.44{0}}}
-planes:
-  - {{name: floor, point: [0, 0, 0], normal: [0, 0, 1], material: wall}}
-  - {{name: west, point: [-0.015, 0, 0], normal: [1, 0, 0], material: wall}}
-  - {{name: east, point: [0.015, 0, 0], normal: [-1, 0, 0], material: wall}}
-  - {{name: south, point: [0, -0.015, 0], normal: [0, 1, 0], material: wall}}
-  - {{name: north, point: [0, 0.015, 0], normal: [0, -1, 0], material: wall}}
-gravity: [0, 0, -9.81]
-)",
-                     law);
-}
-
-/// 80 spheres dropped from rest into the box: after 0.1 s they rest on the floor and each other
-/// while the last ones still land, so the frame has sticking and sliding contacts.
-std::string first_scene(bool rolling, const std::string& time) {
-  return fmt::format(R"({}particles:
-  - random: {{lower: [-0.015, -0.015, 0.0], upper: [0.015, 0.015, 0.05], count: 80, radius: {{min: 0.002, max: 0.003}}, material: grain, seed: 7}}
-time: {}
-output: {{fields: [velocity, angular_velocity]}}
-)",
-                     materials(rolling), time);
-}
-
-std::string restart_scene(bool rolling, const fs::path& file, const std::string& extra,
-                          const std::string& time) {
-  return fmt::format(R"({}particles:
-  - from_run: {{file: {}, keep_velocities: true{}}}
-time: {}
-output: {{fields: [velocity, angular_velocity]}}
-)",
-                     materials(rolling), file.string(), extra, time);
-}
-
-std::string time_text(double step, std::int64_t steps) {
-  return fmt::format("{{step: {:.17g}, end: {:.17g}}}", step, static_cast<double>(steps) * step);
-}
-
 BackendOptions one_thread() {
   BackendOptions options;
   options.threads = 1;
@@ -127,8 +81,9 @@ std::string precision_name(const Target& t) {
 
 /// The time step: 0.2 of the bed's Rayleigh step, written with 17 digits for every scene.
 double probe_step(const fs::path& folder) {
-  const SceneFile s = load_scene_text(
-      first_scene(false, "{step_fraction_of_rayleigh: 0.2, end: 0.01}"), folder / "probe.yaml");
+  const SceneFile s =
+      load_scene_text(history_first_scene(false, "{step_fraction_of_rayleigh: 0.2, end: 0.01}"),
+                      folder / "probe.yaml");
   return s.scene.time.step;
 }
 
@@ -193,8 +148,8 @@ class BackendContactHistory : public ::testing::TestWithParam<TargetCase<Case>> 
 TEST_P(BackendContactHistory, OwnFrameContinuesTheUninterruptedRun) {
   const fs::path folder = fresh_folder("own_" + label());
   const double dt = probe_step(folder);
-  const SceneFile first =
-      load_scene_text(first_scene(rolling(), time_text(dt, kStepsBefore)), folder / "a.yaml");
+  const SceneFile first = load_scene_text(
+      history_first_scene(rolling(), history_time_text(dt, kStepsBefore)), folder / "a.yaml");
   const auto whole = make_target(target(), first.scene);
   whole->advance(kStepsBefore + kStepsAfter);
 
@@ -236,7 +191,8 @@ TEST_P(BackendContactHistory, OwnFrameContinuesTheUninterruptedRun) {
   }
 
   const SceneFile second = load_scene_text(
-      restart_scene(rolling(), file, "", time_text(dt, kStepsAfter)), folder / "b.yaml");
+      history_restart_scene(rolling(), file, "", history_time_text(dt, kStepsAfter)),
+      folder / "b.yaml");
   ASSERT_TRUE(second.scene.contact_history.has_value());
   const auto restarted = make_target(target(), second.scene);
   // At the set-up the restarted backend holds the frame's springs and forces, bit for bit.
@@ -252,9 +208,10 @@ TEST_P(BackendContactHistory, OwnFrameContinuesTheUninterruptedRun) {
   const int against_one_advance = differing(*whole, *restarted);
   const int boundary_effect = differing(*whole, *writer);
 
-  const SceneFile control = load_scene_text(
-      restart_scene(rolling(), file, ", contact_history: false", time_text(dt, kStepsAfter)),
-      folder / "c.yaml");
+  const SceneFile control =
+      load_scene_text(history_restart_scene(rolling(), file, ", contact_history: false",
+                                            history_time_text(dt, kStepsAfter)),
+                      folder / "c.yaml");
   ASSERT_FALSE(control.scene.contact_history.has_value());
   const auto without = make_target(target(), control.scene);
   without->advance(kStepsAfter);
@@ -328,8 +285,8 @@ void compare(const char* what, const Backend& tested, const Backend& reference, 
 TEST_P(BackendContactHistory, FramesCrossBetweenBackends) {
   const fs::path folder = fresh_folder("cross_" + label());
   const double dt = probe_step(folder);
-  const SceneFile first =
-      load_scene_text(first_scene(rolling(), time_text(dt, kStepsBefore)), folder / "a.yaml");
+  const SceneFile first = load_scene_text(
+      history_first_scene(rolling(), history_time_text(dt, kStepsBefore)), folder / "a.yaml");
   // Each writer stays at step N after its run and goes on as the uninterrupted run.
   const auto reference = make_backend(BackendKind::cpu, first.scene, one_thread());
   const fs::path reference_file = io::test::run_to_file(*reference, first, folder, "reference");
@@ -337,14 +294,14 @@ TEST_P(BackendContactHistory, FramesCrossBetweenBackends) {
   const fs::path tested_file =
       io::test::run_to_file(*tested, first, folder, "tested", precision_name(target()));
 
-  const std::string time = time_text(dt, kCrossSteps);
-  const SceneFile from_reference =
-      load_scene_text(restart_scene(rolling(), reference_file, "", time), folder / "r.yaml");
+  const std::string time = history_time_text(dt, kCrossSteps);
+  const SceneFile from_reference = load_scene_text(
+      history_restart_scene(rolling(), reference_file, "", time), folder / "r.yaml");
   const SceneFile from_tested =
-      load_scene_text(restart_scene(rolling(), tested_file, "", time), folder / "t.yaml");
-  const SceneFile control =
-      load_scene_text(restart_scene(rolling(), reference_file, ", contact_history: false", time),
-                      folder / "c.yaml");
+      load_scene_text(history_restart_scene(rolling(), tested_file, "", time), folder / "t.yaml");
+  const SceneFile control = load_scene_text(
+      history_restart_scene(rolling(), reference_file, ", contact_history: false", time),
+      folder / "c.yaml");
   ASSERT_TRUE(from_reference.scene.contact_history.has_value());
   ASSERT_TRUE(from_tested.scene.contact_history.has_value());
   const auto on_target = make_target(target(), from_reference.scene);
@@ -409,7 +366,8 @@ TEST_P(BackendContactHistoryRefusal, AHistoryThatDoesNotBelongIsRefused) {
   const std::string time = "{step: 1.0e-5, end: 1.0e-4}";
   const fs::path file = write("good", good);
   const std::string source = file.string() + ", frame 0";
-  const SceneFile loaded = load_scene_text(restart_scene(false, file, "", time), folder / "g.yaml");
+  const SceneFile loaded =
+      load_scene_text(history_restart_scene(false, file, "", time), folder / "g.yaml");
   ASSERT_TRUE(loaded.scene.contact_history.has_value());
   {
     const auto accepted = make_target(GetParam(), loaded.scene);
@@ -432,12 +390,13 @@ TEST_P(BackendContactHistoryRefusal, AHistoryThatDoesNotBelongIsRefused) {
   {
     // Lifted off the floor by 0.3 mm (translate; within the skin, 0.2 of the radius): the plane
     // contact's spring does not touch its plane.
-    const SceneFile moved = load_scene_text(fmt::format(R"({}particles:
+    const SceneFile moved =
+        load_scene_text(fmt::format(R"({}particles:
   - from_run: {{file: {}, keep_velocities: true, translate: [0, 0, 0.0003]}}
 time: {}
 )",
-                                                        materials(false), file.string(), time),
-                                            folder / "m.yaml");
+                                    history_materials(false), file.string(), time),
+                        folder / "m.yaml");
     refused(moved.scene, {"contact_history.walls[0]", source, "does not touch planes[0]"},
             "a plane contact that does not touch");
   }
@@ -445,8 +404,8 @@ time: {}
     // A rolling torque where this scene has no elastic-plastic pair.
     touchdown::ContactHistory bad = good;
     bad.pairs[0].rolling_torque = {0, 1e-9, 0};
-    const SceneFile r =
-        load_scene_text(restart_scene(false, write("rolling", bad), "", time), folder / "r.yaml");
+    const SceneFile r = load_scene_text(
+        history_restart_scene(false, write("rolling", bad), "", time), folder / "r.yaml");
     refused(r.scene, {"contact_history.pairs[0]", "rolling_torque", "elastic_plastic"},
             "a rolling torque without the rolling law");
   }

@@ -19,11 +19,11 @@
 
 #include <algorithm>
 #include <cstdint>
-#include <cstring>
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "contact_history_scenes.hpp"
 #include "run_to_file.hpp"
 #include "touchdown/backend.hpp"
 #include "touchdown/errors.hpp"
@@ -52,55 +52,6 @@ fs::path fresh_folder(const std::string& name) {
   return p;
 }
 
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-bool same_bits(Vec3 a, Vec3 b) {
-  return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z);
-}
-bool is_zero(Vec3 v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0; }
-
-/// Materials and the box: `rolling` adds the elastic-plastic rolling law with mu_r 0.5.
-std::string materials(bool rolling) {
-  const std::string law = rolling ? ", rolling_friction: 0.5, rolling_model: elastic_plastic" : "";
-  return fmt::format(R"(schema_version: 1
-materials:
-  grain: {{youngs_modulus: 1.0e7, poisson_ratio: 0.3, density: 2500, restitution: 0.35, friction: 0.44{0}}}
-  wall: {{youngs_modulus: 1.0e8, poisson_ratio: 0.3, density: 7800, restitution: 0.35, friction: 0.44{0}}}
-planes:
-  - {{name: floor, point: [0, 0, 0], normal: [0, 0, 1], material: wall}}
-  - {{name: west, point: [-0.015, 0, 0], normal: [1, 0, 0], material: wall}}
-  - {{name: east, point: [0.015, 0, 0], normal: [-1, 0, 0], material: wall}}
-  - {{name: south, point: [0, -0.015, 0], normal: [0, 1, 0], material: wall}}
-  - {{name: north, point: [0, 0.015, 0], normal: [0, -1, 0], material: wall}}
-gravity: [0, 0, -9.81]
-)",
-                     law);
-}
-
-/// 80 spheres dropped from rest into the box: after 0.1 s they rest on the floor and each other
-/// while the last ones still land, so the frame has sticking and sliding contacts.
-std::string first_scene(bool rolling, const std::string& time) {
-  return fmt::format(R"({}particles:
-  - random: {{lower: [-0.015, -0.015, 0.0], upper: [0.015, 0.015, 0.05], count: 80, radius: {{min: 0.002, max: 0.003}}, material: grain, seed: 7}}
-time: {}
-output: {{fields: [velocity, angular_velocity]}}
-)",
-                     materials(rolling), time);
-}
-
-std::string restart_scene(bool rolling, const fs::path& file, const std::string& extra,
-                          const std::string& time) {
-  return fmt::format(R"({}particles:
-  - from_run: {{file: {}, keep_velocities: true{}}}
-time: {}
-output: {{fields: [velocity, angular_velocity]}}
-)",
-                     materials(rolling), file.string(), extra, time);
-}
-
-std::string time_text(double step, std::int64_t steps) {
-  return fmt::format("{{step: {:.17g}, end: {:.17g}}}", step, static_cast<double>(steps) * step);
-}
-
 BackendOptions one_thread() {
   BackendOptions options;
   options.threads = 1;
@@ -109,8 +60,9 @@ BackendOptions one_thread() {
 
 /// The time step: 0.2 of the bed's Rayleigh step, written with 17 digits for every scene.
 double probe_step(const fs::path& folder) {
-  const SceneFile s = load_scene_text(
-      first_scene(false, "{step_fraction_of_rayleigh: 0.2, end: 0.01}"), folder / "probe.yaml");
+  const SceneFile s =
+      load_scene_text(history_first_scene(false, "{step_fraction_of_rayleigh: 0.2, end: 0.01}"),
+                      folder / "probe.yaml");
   return s.scene.time.step;
 }
 
@@ -139,8 +91,8 @@ struct RestartOutcome {
 RestartOutcome restart_bed(bool rolling, const std::string& name) {
   const fs::path folder = fresh_folder(name);
   const double dt = probe_step(folder);
-  const SceneFile first =
-      load_scene_text(first_scene(rolling, time_text(dt, kStepsBefore)), folder / "a.yaml");
+  const SceneFile first = load_scene_text(
+      history_first_scene(rolling, history_time_text(dt, kStepsBefore)), folder / "a.yaml");
   EXPECT_EQ(total_steps(first.scene), kStepsBefore);
   const auto whole = make_backend(BackendKind::cpu, first.scene, one_thread());
   whole->advance(kStepsBefore + kStepsAfter);
@@ -176,8 +128,9 @@ RestartOutcome restart_bed(bool rolling, const std::string& name) {
   }
 
   RestartOutcome out;
-  const SceneFile second = load_scene_text(
-      restart_scene(rolling, file, "", time_text(dt, kStepsAfter)), folder / "b.yaml");
+  const SceneFile second =
+      load_scene_text(history_restart_scene(rolling, file, "", history_time_text(dt, kStepsAfter)),
+                      folder / "b.yaml");
   EXPECT_TRUE(second.scene.contact_history.has_value());
   const auto restarted = make_backend(BackendKind::cpu, second.scene, one_thread());
   {
@@ -214,9 +167,10 @@ RestartOutcome restart_bed(bool rolling, const std::string& name) {
   }
   out.differing_with_history = differing(*whole, *restarted);
 
-  const SceneFile control = load_scene_text(
-      restart_scene(rolling, file, ", contact_history: false", time_text(dt, kStepsAfter)),
-      folder / "c.yaml");
+  const SceneFile control =
+      load_scene_text(history_restart_scene(rolling, file, ", contact_history: false",
+                                            history_time_text(dt, kStepsAfter)),
+                      folder / "c.yaml");
   EXPECT_FALSE(control.scene.contact_history.has_value());
   const auto without = make_backend(BackendKind::cpu, control.scene, one_thread());
   without->advance(kStepsAfter);
@@ -260,11 +214,13 @@ TEST(ContactHistoryRestart, AFrameWithoutTheGroupStillReadsAndStartsWithoutHisto
   const RunFrame frame = read_run_frame(file, -1);
   EXPECT_FALSE(frame.contact_history.has_value());
   const std::string time = "{step: 1.0e-5, end: 1.0e-4}";
-  const SceneFile plain = load_scene_text(restart_scene(false, file, "", time), folder / "a.yaml");
+  const SceneFile plain =
+      load_scene_text(history_restart_scene(false, file, "", time), folder / "a.yaml");
   EXPECT_FALSE(plain.scene.contact_history.has_value());
   EXPECT_EQ(plain.scene.particles.size(), 2u);
   try {
-    load_scene_text(restart_scene(false, file, ", contact_history: true", time), folder / "b.yaml");
+    load_scene_text(history_restart_scene(false, file, ", contact_history: true", time),
+                    folder / "b.yaml");
     ADD_FAILURE() << "contact_history: true on a frame without the group was accepted";
   } catch (const InvalidSceneError& e) {
     const std::string m = e.what();
@@ -300,7 +256,7 @@ TEST(ContactHistoryRestart, AHistoryThatDoesNotBelongToTheParticlesIsRefused) {
   {
     const fs::path file = write("good", good);
     const SceneFile loaded =
-        load_scene_text(restart_scene(false, file, "", time), folder / "g.yaml");
+        load_scene_text(history_restart_scene(false, file, "", time), folder / "g.yaml");
     ASSERT_TRUE(loaded.scene.contact_history.has_value());
     EXPECT_EQ(loaded.scene.contact_history->pairs.size(), 1u);
     EXPECT_EQ(loaded.scene.contact_history->walls.size(), 1u);
@@ -331,12 +287,13 @@ TEST(ContactHistoryRestart, AHistoryThatDoesNotBelongToTheParticlesIsRefused) {
     // The history restored onto particles moved off the floor: the backend refuses the plane
     // contact, naming contact_history.walls[0] and the file and frame.
     const fs::path file = write("moved", good);
-    const SceneFile moved = load_scene_text(fmt::format(R"({}particles:
+    const SceneFile moved =
+        load_scene_text(fmt::format(R"({}particles:
   - from_run: {{file: {}, keep_velocities: true, translate: [0, 0, 0.001]}}
 time: {}
 )",
-                                                        materials(false), file.string(), time),
-                                            folder / "m.yaml");
+                                    history_materials(false), file.string(), time),
+                        folder / "m.yaml");
     try {
       make_backend(BackendKind::cpu, moved.scene, one_thread());
       ADD_FAILURE() << "a plane contact that does not touch was accepted";
@@ -352,7 +309,7 @@ time: {}
     bad.pairs[0].rolling_torque = {0, 1e-9, 0};
     const fs::path file = write("rolling", bad);
     const SceneFile loaded =
-        load_scene_text(restart_scene(false, file, "", time), folder / "r.yaml");
+        load_scene_text(history_restart_scene(false, file, "", time), folder / "r.yaml");
     try {
       make_backend(BackendKind::cpu, loaded.scene, one_thread());
       ADD_FAILURE() << "a rolling torque without the rolling law was accepted";
