@@ -55,6 +55,7 @@
 #include "touchdown/contact/pair_properties.hpp"
 #include "touchdown/coupling/lander_landing.hpp"
 #include "touchdown/dem_setup/absorbing_setup.hpp"
+#include "touchdown/dem_setup/clump_mass_shares.hpp"
 #include "touchdown/errors.hpp"
 #include "touchdown/lander/lander_model.hpp"
 #include "touchdown/regolith/bed_generator.hpp"
@@ -421,18 +422,22 @@ std::vector<dem_setup::AbsorbingFace> unbonded_absorbing_faces(const Scene& soil
   if (!soil.clumps.empty()) {
     const ClumpMassProperties unit =
         clump_mass_properties(soil.clumps.templates[0], soil.clumps.integration_columns);
+    struct ClumpSpan {
+      std::int32_t first = 0;
+      std::int32_t count = 0;
+      double mass = 0.0;
+    };
+    std::vector<ClumpSpan> spans;
     for (const Clump& c : soil.clumps.bodies) {
       const std::size_t members =
           soil.clumps.templates[static_cast<std::size_t>(c.template_index)].member_radii.size();
-      const auto first = static_cast<std::size_t>(c.first_particle);
-      double sum_r3 = 0.0;
-      for (std::size_t k = first; k < first + members; ++k) sum_r3 += p.radius[k] * p.radius[k] * p.radius[k];
-      const double mass = soil.materials[static_cast<std::size_t>(p.material[first])].density * unit.volume *
-                          c.scale * c.scale * c.scale;
-      for (std::size_t k = first; k < first + members; ++k) {
-        masses[k] = mass * p.radius[k] * p.radius[k] * p.radius[k] / sum_r3;
-      }
+      const double mass =
+          soil.materials[static_cast<std::size_t>(p.material[static_cast<std::size_t>(c.first_particle)])]
+              .density *
+          unit.volume * c.scale * c.scale * c.scale;
+      spans.push_back({static_cast<std::int32_t>(c.first_particle), static_cast<std::int32_t>(members), mass});
     }
+    masses = dem_setup::clump_mass_shares(masses, p.radius, spans);  // the backends' own shares
   }
   return dem_setup::make_absorbing_setup(soil, masses, make_pair_property_table(soil),
                                          [] { return std::vector<SpringBranch>{}; })
