@@ -32,6 +32,7 @@
 
 #include "../io/contact_history_scenes.hpp"
 #include "../io/run_to_file.hpp"
+#include "../io/test_folder.hpp"
 #include "backend_compare.hpp"
 #include "backend_targets.hpp"
 #include "touchdown/errors.hpp"
@@ -54,19 +55,7 @@ using io::test::is_zero;
 using io::test::same_bits;
 
 fs::path fresh_folder(const std::string& name) {
-  struct Cleanup {
-    std::vector<fs::path> folders;
-    ~Cleanup() {
-      std::error_code ec;
-      for (const fs::path& f : folders) fs::remove_all(f, ec);
-    }
-  };
-  static Cleanup cleanup;
-  const fs::path p = fs::current_path() / ("tmp_backend_contact_history_" + name);
-  fs::remove_all(p);
-  fs::create_directories(p);
-  cleanup.folders.push_back(p);
-  return p;
+  return io::test::fresh_test_folder("tmp_backend_contact_history_" + name);
 }
 
 BackendOptions one_thread() {

@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "../io/test_folder.hpp"
 #include "bonded_blocks_scene.hpp"
 #include "touchdown/backend.hpp"
 #include "touchdown/io/run_driver.hpp"
@@ -29,21 +30,7 @@ namespace {
 namespace fs = std::filesystem;
 
 /// A fresh folder under the working directory, removed when the test program ends.
-fs::path fresh_folder(const std::string& name) {
-  struct Cleanup {
-    std::vector<fs::path> folders;
-    ~Cleanup() {
-      std::error_code ec;
-      for (const fs::path& f : folders) fs::remove_all(f, ec);
-    }
-  };
-  static Cleanup cleanup;
-  const fs::path p = fs::current_path() / ("tmp_bond_output_" + name);
-  fs::remove_all(p);
-  fs::create_directories(p);
-  cleanup.folders.push_back(p);
-  return p;
-}
+fs::path fresh_folder(const std::string& name) { return io::test::fresh_test_folder("tmp_bond_output_" + name); }
 
 std::string read_text(const fs::path& p) {
   std::ifstream in(p);

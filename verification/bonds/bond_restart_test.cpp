@@ -20,6 +20,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "../io/test_folder.hpp"
 #include "../io/run_to_file.hpp"
 #include "bonded_blocks_scene.hpp"
 #include "touchdown/backend.hpp"
@@ -35,21 +36,7 @@ namespace fs = std::filesystem;
 using io::test::run_to_file;
 
 /// A fresh folder under the working directory, removed when the test program ends.
-fs::path fresh_folder(const std::string& name) {
-  struct Cleanup {
-    std::vector<fs::path> folders;
-    ~Cleanup() {
-      std::error_code ec;
-      for (const fs::path& f : folders) fs::remove_all(f, ec);
-    }
-  };
-  static Cleanup cleanup;
-  const fs::path p = fs::current_path() / ("tmp_bond_restart_" + name);
-  fs::remove_all(p);
-  fs::create_directories(p);
-  cleanup.folders.push_back(p);
-  return p;
-}
+fs::path fresh_folder(const std::string& name) { return io::test::fresh_test_folder("tmp_bond_restart_" + name); }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 bool same_bits(Vec3 a, Vec3 b) {

@@ -26,6 +26,7 @@
 #include <vector>
 
 #include "run_to_file.hpp"
+#include "test_folder.hpp"
 #include "touchdown/backend.hpp"
 #include "touchdown/clump_pose.hpp"
 #include "touchdown/errors.hpp"
@@ -40,19 +41,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_folder(const std::string& name) {
-  struct Cleanup {
-    std::vector<fs::path> folders;
-    ~Cleanup() {
-      std::error_code ec;
-      for (const fs::path& f : folders) fs::remove_all(f, ec);
-    }
-  };
-  static Cleanup cleanup;
-  const fs::path p = fs::current_path() / ("tmp_clump_restart_" + name);
-  fs::remove_all(p);
-  fs::create_directories(p);
-  cleanup.folders.push_back(p);
-  return p;
+  return io::test::fresh_test_folder("tmp_clump_restart_" + name);
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }

@@ -25,6 +25,7 @@
 
 #include "contact_history_scenes.hpp"
 #include "run_to_file.hpp"
+#include "test_folder.hpp"
 #include "touchdown/backend.hpp"
 #include "touchdown/errors.hpp"
 #include "touchdown/io/run_driver.hpp"
@@ -37,19 +38,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path fresh_folder(const std::string& name) {
-  struct Cleanup {
-    std::vector<fs::path> folders;
-    ~Cleanup() {
-      std::error_code ec;
-      for (const fs::path& f : folders) fs::remove_all(f, ec);
-    }
-  };
-  static Cleanup cleanup;
-  const fs::path p = fs::current_path() / ("tmp_contact_history_" + name);
-  fs::remove_all(p);
-  fs::create_directories(p);
-  cleanup.folders.push_back(p);
-  return p;
+  return io::test::fresh_test_folder("tmp_contact_history_" + name);
 }
 
 BackendOptions one_thread() {
