@@ -47,46 +47,22 @@ using io::load_scene_text;
 using io::read_run_frame;
 using io::RunFrame;
 using io::SceneFile;
+using io::test::differing;
 using io::test::history_first_scene;
 using io::test::history_materials;
 using io::test::history_restart_scene;
 using io::test::history_time_text;
 using io::test::is_zero;
+using io::test::one_thread;
+using io::test::probe_step;
 using io::test::same_bits;
 
 fs::path fresh_folder(const std::string& name) {
   return io::test::fresh_test_folder("tmp_backend_contact_history_" + name);
 }
 
-BackendOptions one_thread() {
-  BackendOptions options;
-  options.threads = 1;
-  return options;
-}
-
 std::string precision_name(const Target& t) {
   return t.precision == Precision::mixed ? "mixed" : "double";
-}
-
-/// The time step: 0.2 of the bed's Rayleigh step, written with 17 digits for every scene.
-double probe_step(const fs::path& folder) {
-  const SceneFile s =
-      load_scene_text(history_first_scene(false, "{step_fraction_of_rayleigh: 0.2, end: 0.01}"),
-                      folder / "probe.yaml");
-  return s.scene.time.step;
-}
-
-/// Particles whose position, velocity or spin differ in any bit.
-int differing(const Backend& a, const Backend& b) {
-  const ParticleSnapshot pa = a.read_particles(), pb = b.read_particles();
-  EXPECT_EQ(pa.particles.size(), pb.particles.size());
-  int out = 0;
-  for (std::size_t i = 0; i < pa.particles.size() && i < pb.particles.size(); ++i) {
-    out += !same_bits(pa.particles.position[i], pb.particles.position[i]) ||
-           !same_bits(pa.particles.velocity[i], pb.particles.velocity[i]) ||
-           !same_bits(pa.particles.angular_velocity[i], pb.particles.angular_velocity[i]);
-  }
-  return out;
 }
 
 /// Entries (pairs, plane contacts, forces and torques) in which two histories differ in any bit.

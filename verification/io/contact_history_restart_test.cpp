@@ -41,33 +41,6 @@ fs::path fresh_folder(const std::string& name) {
   return io::test::fresh_test_folder("tmp_contact_history_" + name);
 }
 
-BackendOptions one_thread() {
-  BackendOptions options;
-  options.threads = 1;
-  return options;
-}
-
-/// The time step: 0.2 of the bed's Rayleigh step, written with 17 digits for every scene.
-double probe_step(const fs::path& folder) {
-  const SceneFile s =
-      load_scene_text(history_first_scene(false, "{step_fraction_of_rayleigh: 0.2, end: 0.01}"),
-                      folder / "probe.yaml");
-  return s.scene.time.step;
-}
-
-/// Particles whose position, velocity or spin differ in any bit.
-int differing(const Backend& a, const Backend& b) {
-  const ParticleSnapshot pa = a.read_particles(), pb = b.read_particles();
-  EXPECT_EQ(pa.particles.size(), pb.particles.size());
-  int out = 0;
-  for (std::size_t i = 0; i < pa.particles.size() && i < pb.particles.size(); ++i) {
-    out += !same_bits(pa.particles.position[i], pb.particles.position[i]) ||
-           !same_bits(pa.particles.velocity[i], pb.particles.velocity[i]) ||
-           !same_bits(pa.particles.angular_velocity[i], pb.particles.angular_velocity[i]);
-  }
-  return out;
-}
-
 constexpr std::int64_t kStepsBefore = 3000;  // about 0.1 s: the bed has formed
 constexpr std::int64_t kStepsAfter = 3000;
 

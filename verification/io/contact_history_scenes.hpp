@@ -4,13 +4,16 @@
 #pragma once
 
 #include <fmt/format.h>
+#include <gtest/gtest.h>
 
 #include <bit>
 #include <cstdint>
 #include <filesystem>
 #include <string>
 
+#include "touchdown/backend.hpp"
 #include "touchdown/core/vec3.hpp"
+#include "touchdown/io/scene_file.hpp"
 
 namespace touchdown::io::test {
 
@@ -65,6 +68,34 @@ output: {{fields: [velocity, angular_velocity]}}
 /// A scene's `time` entry for `steps` steps of `step`, written with 17 digits.
 inline std::string history_time_text(double step, std::int64_t steps) {
   return fmt::format("{{step: {:.17g}, end: {:.17g}}}", step, static_cast<double>(steps) * step);
+}
+
+/// One host thread: the restart tests compare bits.
+inline BackendOptions one_thread() {
+  BackendOptions options;
+  options.threads = 1;
+  return options;
+}
+
+/// The time step: 0.2 of the bed's Rayleigh step, written with 17 digits for every scene.
+inline double probe_step(const std::filesystem::path& folder) {
+  const SceneFile s =
+      load_scene_text(history_first_scene(false, "{step_fraction_of_rayleigh: 0.2, end: 0.01}"),
+                      folder / "probe.yaml");
+  return s.scene.time.step;
+}
+
+/// Particles whose position, velocity or spin differ in any bit.
+inline int differing(const Backend& a, const Backend& b) {
+  const ParticleSnapshot pa = a.read_particles(), pb = b.read_particles();
+  EXPECT_EQ(pa.particles.size(), pb.particles.size());
+  int out = 0;
+  for (std::size_t i = 0; i < pa.particles.size() && i < pb.particles.size(); ++i) {
+    out += !same_bits(pa.particles.position[i], pb.particles.position[i]) ||
+           !same_bits(pa.particles.velocity[i], pb.particles.velocity[i]) ||
+           !same_bits(pa.particles.angular_velocity[i], pb.particles.angular_velocity[i]);
+  }
+  return out;
 }
 
 }  // namespace touchdown::io::test
