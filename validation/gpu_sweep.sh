@@ -152,6 +152,46 @@ run5() {  # run5 NAME ...: a session-5 row (as run), refused without MU_R
   fi
   run "$@"
 }
+# --- Session 10 rows (docs/validation.md, "Session 10"); run only them with ONLY=s10_. The s9
+# rows' soil and lander at the oedometric calibration's final grain E, 4.5e9 Pa (E x 92; the s9
+# rows ran at 5.3e9, the top of its 3.9-5.3e9 range), on four beds (the s9 rows had two), and on
+# bed 1 the checks the s9 rows did not have: the paper's own 100 + 100 mm stage split, half the
+# step; on bed 4 the spring-dashpot faces and the flexible level. Each E has its own bed caches
+# (_d20r_E4.5e9). Cost (H100, from V1/V2): a new bed ~100 s (deposition ~50 s, landing ~45 s), a
+# row on a cached bed ~45 s, half the step ~90 s, the flexible level ~+60 s.
+# PREDICTIONS (written 2026-12-14 before any run at 4.5e9), interpolated in log E between the means
+# of E x 10 (83.6 kN, 130 mm) and E x 109 (115.4 kN, 94.4 mm): ~30 kN and -34 mm per decade of E,
+# so at 4.5e9 (-0.07 decade) ~113 kN and ~97 mm, each bed within the +-13 % scatter of the s8
+# beds: 5 ms force 100-125 kN, pad penetration 85-110 mm; c_p from the contacts ~178 m/s (M ~
+# E^0.59, c_p ~ E^0.3); the 4-bed mean misses the force goal (> 88 kN) and meets the immersion
+# goal (81-99 mm) if the scatter allows.
+S10_E=4.5e9
+geometry "$EQ6_MARGIN" "$EQ6_DEPTH" 0.15 "_d20r_E${S10_E}"
+S10_SOIL="--no-bonds --grain dimer --member-spacing 2 --placement random --youngs-modulus $S10_E \
+  --rolling-friction 1.5 --rolling-model elastic_plastic"
+S10_TJ1="$S10_SOIL --stage1-stroke 0.2"
+run s10_E45_seed1        tj1_angle 0.045 1 0.05 1e-5 $S10_TJ1
+# W5: the paper's own split (100 + 100 mm, physics.md's assumption) at the matched E: the paper's
+# simulation with the soil's modulus. PREDICTION: the first stage is used up on every leg and the
+# 90 kN second stage crushes (as in the paper's own simulation: 94 kN, 88 mm, "the two-stage buffer
+# devices play a role"); buffer axial peak >= 90 kN on every leg (well above at a leg reaching
+# 200 mm), strokes 110-170 mm, pad 5 ms force 110-135 kN (the stiffer stage passes more force),
+# pad penetration 95-115 mm (more force on the pads, deeper than W1).
+run s10_E45_seed1_s100   tj1_angle 0.045 1 0.05 1e-5 $S10_SOIL --stage1-stroke 0.1
+# W6: half the step. PREDICTION: within 4 % of W1 in the 5 ms force and 1 % in the penetration, as
+# on every earlier row family (the s7 and s8 rows).
+run s10_E45_seed1_dt025  tj1_angle 0.045 1 0.025 1e-5 $S10_TJ1
+run s10_E45_seed2        tj1_angle 0.045 2 0.05 1e-5 $S10_TJ1
+run s10_E45_seed2_s100   tj1_angle 0.045 2 0.05 1e-5 $S10_SOIL --stage1-stroke 0.1
+run s10_E45_seed3        tj1_angle 0.045 3 0.05 1e-5 $S10_TJ1
+run s10_E45_seed4        tj1_angle 0.045 4 0.05 1e-5 $S10_TJ1
+# W7: spring-dashpot floor and sides (docs/theory/boundaries.md) on bed 4. PREDICTION: within 3 %
+# of W4 in force and penetration: at 1.94 m the faces' static spring (K_n = 4/3 G / R_b) adds little
+# stiffness under the pads (on the 0.8 m CPU bed it took 30 mm off the dashpot face's sink).
+run s10_E45_seed4_spring tj1_angle 0.045 4 0.05 1e-5 $S10_TJ1 --absorbing-model spring_dashpot
+# W8: the flexible level on bed 4. PREDICTION: within 5 % of W4 (flexible against buffered was
+# within 2 % on the s4 rows; the stiffer soil loads the structure faster, hence the wider bound).
+run s10_E45_seed4_flex   tj1_angle 0.045 4 0.05 1e-5 $S10_TJ1 --fidelity flexible --threads "$THREADS"
 # --- Session 9 rows (docs/validation.md, "Session 9"); run only them with ONLY=s9_. The TJ-1-angle
 # soil of the s8 rows (2.0 dimers, elastic-plastic mu_r 1.5, random placement, 0.2 m first stage,
 # absorbing floor and sides) with a grain E STIFF_E (default 1.22e10 Pa = 250 x Table 1's) instead
