@@ -20,7 +20,7 @@ target_link_libraries(touchdown_backend_test_support_device
   PRIVATE touchdown_warnings)
 
 foreach(check backend_equivalence backend_special_cases backend_impact backend_regolith backend_mesh
-              backend_capsule backend_rolling)
+              backend_capsule backend_rolling backend_third_law)
   touchdown_add_test(NAME ${check}_emulated_test SOURCES ${check}_test.cpp
                      LIBS touchdown_backend_test_support LABELS cpu)
   if(TOUCHDOWN_HAVE_CUDA)

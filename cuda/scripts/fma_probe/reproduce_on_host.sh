@@ -2,10 +2,12 @@
 # Reproduces the session-9 device failure of the mixed restarts on the host (docs/verification/
 # cuda.md, "Open on the device: mixed-precision restarts"): the emulation's host_executor.cpp is
 # recompiled with the mixed contact's lever sum written as nvcc contracted it before 0935dd3,
-# fma(w_i, l_i, l_j w_j), and the two restart tests are relinked against it and run. Nothing in
+# fma(w_i, l_i, l_j w_j), and the two restart tests and the third-law test
+# (backend_third_law_test.cpp, the direct check) are relinked against it and run. Nothing in
 # BUILD is changed (the scratch objects go to a temporary folder).
-# Usage: BUILD=build/<emulated build with backend_contact_history_emulated_test and
-#        backend_regolith_emulated_test built> cuda/scripts/fma_probe/reproduce_on_host.sh
+# Usage: BUILD=build/<emulated build with backend_contact_history_emulated_test,
+#        backend_regolith_emulated_test and backend_third_law_emulated_test built>
+#        cuda/scripts/fma_probe/reproduce_on_host.sh
 set -eu
 root=$(cd "$(dirname "$0")/../../.." && pwd)
 build=$(cd "${BUILD:?set BUILD to an emulated build folder}" && pwd)
@@ -35,7 +37,7 @@ compile=$(sed -e 's# -MD -MT [^ ]* -MF [^ ]*##' -e "s# -o [^ ]*host_executor.cpp
 bash -c "$compile"
 cp cuda/libtouchdown_cuda_core.a "$tmp/"
 (cd "$tmp" && ar r libtouchdown_cuda_core.a host_executor.cpp.o)
-for t in backend_contact_history backend_regolith; do
+for t in backend_contact_history backend_regolith backend_third_law; do
   link=$(ninja -t commands "verification/backends/${t}_emulated_test" | tail -1)
   link=${link//"cuda/libtouchdown_cuda_core.a"/"$tmp/libtouchdown_cuda_core.a"}
   link=${link//"-o verification/backends/${t}_emulated_test"/"-o $tmp/${t}_contracted"}
@@ -45,3 +47,5 @@ done
   grep -E "differ in any bit|^\[  (PASSED|FAILED)" || true
 "$tmp/backend_regolith_contracted" --gtest_filter='*ARestartKeeps*mixed*:*RerunIsBitwise*mixed*' |
   grep -E "Failure|Which is: [1-9]|^\[  (PASSED|FAILED)" || true
+"$tmp/backend_third_law_contracted" --gtest_filter='*emulated_mixed*' |
+  grep -E "step +[0-9]+:|^\[  (PASSED|FAILED)" || true
