@@ -37,7 +37,7 @@ configure() {  # configure <dir> [extra cmake args]
     -DCMAKE_CUDA_ARCHITECTURES=90 -DTOUCHDOWN_WARNINGS_AS_ERRORS=ON "$@" >"$OUT/configure_$(basename "$dir").log" 2>&1
 }
 
-TESTS="backend_contact_history_gpu_test backend_clump_gpu_test backend_rolling_gpu_test backend_regolith_gpu_test backend_bond_restart_gpu_test backend_mesh_gpu_test backend_capsule_gpu_test backend_coupled_gpu_test backend_coupled_capsule_gpu_test backend_equivalence_gpu_test backend_special_cases_gpu_test backend_impact_gpu_test"
+TESTS="backend_third_law_gpu_test backend_contact_history_gpu_test backend_clump_gpu_test backend_rolling_gpu_test backend_regolith_gpu_test backend_bond_restart_gpu_test backend_mesh_gpu_test backend_capsule_gpu_test backend_coupled_gpu_test backend_coupled_capsule_gpu_test backend_equivalence_gpu_test backend_special_cases_gpu_test backend_impact_gpu_test"
 if has build; then
   log "configure and build"
   configure $BUILD -DTOUCHDOWN_CUDA_BLOCK_SIZE=128 -DTOUCHDOWN_CUDA_STEP_MIN_BLOCKS=3 \
