@@ -51,8 +51,8 @@ namespace {
 /// normalised (about 3), each lever r - delta/2 (r rounded to float in the mixed mode, then the
 /// subtraction: 2 each), the cross product n x F_t (2), the torque's product with the lever (1),
 /// the sums of the torque's terms widened to double (1 each): about 11 if all went one way.
-/// Measured in the emulation at most 4.0 (double, dimers) and 2.3 (mixed) epsilons; 16 leaves a
-/// factor of 4 over the measured worst. A wrong lever (r for r - delta/2) would break it by
+/// Measured in the emulation at most 4.0 (double, dimers) and 3.5 (mixed, sliding) epsilons; 16
+/// leaves a factor of 4 over the measured worst. A wrong lever (r for r - delta/2) would break it by
 /// delta / (2 d), 1e-3 .. 1e-2, far above 16 float epsilons (1e-6). The double targets use
 /// double's epsilon, the mixed one float's.
 constexpr double kAngularRoundings = 16.0;
