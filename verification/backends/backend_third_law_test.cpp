@@ -4,7 +4,7 @@
 /// from each partner, and relies on the two evaluations being exact negations; the CPU reference
 /// evaluates it once. Scenes of isolated pairs (each sphere touches exactly one other, so its
 /// force is that one contact's force and nothing is summed in an order that could differ) are
-/// read back after 1, 5 and 20 steps, and for every pair:
+/// read back at the set-up and after 1, 5 and 20 steps, and for every pair:
 ///  - F_i + F_j == 0 exactly, component by component. Force and torque are composed in double
 ///    from the same float or double terms on both sides, so a sum of exactly zero is what the
 ///    design promises, and any asymmetric rounding of the pair's terms breaks it by at least an
@@ -24,7 +24,7 @@
 ///
 /// That it can fail: cuda/scripts/fma_probe/reproduce_on_host.sh recompiles the host emulation
 /// with the lever sum as nvcc had contracted it, fma(w_i, l_i, l_j w_j), and runs this test
-/// against it: every emulated_mixed case fails at the first step (docs/verification/cuda.md).
+/// against it: every emulated_mixed case fails, at the set-up already (docs/verification/cuda.md).
 ///
 /// Built once per backend like backend_equivalence_test.cpp: against the host emulation of the
 /// CUDA kernels (label cpu, CI) and against the device (label gpu, skipped without a GPU); both
@@ -50,12 +50,12 @@ namespace {
 /// epsilon times the balance's scale d |F_i| + |tau_i| + |tau_j|: the contact normal rounded and
 /// normalised (about 3), each lever r - delta/2 (r rounded to float in the mixed mode, then the
 /// subtraction: 2 each), the cross product n x F_t (2), the torque's product with the lever (1),
-/// the sums of the torque's terms widened to double (1 each): about 11 if all went one way.
-/// Measured in the emulation at most 4.0 (double, dimers) and 3.5 (mixed, sliding) epsilons; 16
-/// leaves a factor of 4 over the measured worst. A wrong lever (r for r - delta/2) would break it by
-/// delta / (2 d), 1e-3 .. 1e-2, far above 16 float epsilons (1e-6). The double targets use
-/// double's epsilon, the mixed one float's.
-constexpr double kAngularRoundings = 16.0;
+/// the sums of the torque's terms widened to double (1 each): about 11 per component if all went
+/// one way, sqrt(3) times that for the norm of the three, 19; 24 is the bound. Measured in the
+/// emulation at most 4.0 (double, dimers) and 5.6 (mixed, dimers at the set-up) epsilons. A
+/// wrong lever (r for r - delta/2) would break it by delta / (2 d), 1e-3 .. 1e-2, far above 24
+/// float epsilons (1.4e-6). The double targets use double's epsilon, the mixed one float's.
+constexpr double kAngularRoundings = 24.0;
 
 /// A backend variant: the CPU reference, or one of the CUDA backend's targets of this build.
 struct Variant {
@@ -409,8 +409,9 @@ class ThirdLaw : public testing::TestWithParam<Param> {
     EXPECT_EQ(torque_failures, 0) << "frictionless pairs whose torques are not exact negations";
     EXPECT_EQ(regime_failures, 0);
     // A pair pulled apart by its damping (f_n <= 0) has no rolling torque and its elastic-plastic
-    // spring is cleared; most pairs must carry one for the torque check to mean something.
-    if (case_.torques_cancel) {
+    // spring is cleared; most pairs must carry one for the torque check to mean something (from
+    // the first step: at the set-up the elastic-plastic springs are advanced by 0 and hold none).
+    if (case_.torques_cancel && step > 0) {
       EXPECT_GE(2 * with_torque, static_cast<int>(case_.pairs.size())) << "too few rolling torques";
     }
   }
@@ -420,12 +421,17 @@ class ThirdLaw : public testing::TestWithParam<Param> {
 };
 
 TEST_P(ThirdLaw, HoldsBitwiseForIsolatedPairs) {
-  // After one step (the history of one step), a few, and a few more across forced rebuilds.
+  // At the set-up (the initial evaluation, its own kernel on the device), after one step (the
+  // history of one step), a few, and a few more across forced rebuilds.
+  check_pairs();
+  if (HasFatalFailure()) return;
   for (const std::int64_t steps : {1, 4, 15}) {
     backend_->advance(steps);
     check_pairs();
     if (HasFatalFailure()) return;
   }
+  // The histories were carried across re-sorts (a rebuild every 4 steps: 5 by step 20).
+  EXPECT_GE(backend_->contact_statistics().neighbour_rebuilds, 5);
 }
 
 /// GoogleTest's test name of a parameter: variant_case.
