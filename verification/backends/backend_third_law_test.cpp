@@ -53,8 +53,9 @@ namespace {
 /// the sums of the torque's terms widened to double (1 each): about 11 per component if all went
 /// one way, sqrt(3) times that for the norm of the three, 19; 24 is the bound. Measured in the
 /// emulation at most 4.0 (double, dimers) and 5.6 (mixed, dimers at the set-up) epsilons. A
-/// wrong lever (r for r - delta/2) would break it by delta / (2 d), 1e-3 .. 1e-2, far above 24
-/// float epsilons (1.4e-6). The double targets use double's epsilon, the mixed one float's.
+/// wrong lever (r for r - delta/2 in the emulation's tangential torque, tried on the host) breaks
+/// it by 100 to 1300 times the bound in mixed and more in double, in every case with friction.
+/// The double targets use double's epsilon, the mixed one float's.
 constexpr double kAngularRoundings = 24.0;
 
 /// A backend variant: the CPU reference, or one of the CUDA backend's targets of this build.
