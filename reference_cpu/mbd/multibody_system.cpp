@@ -77,6 +77,15 @@ struct MultibodySystem::Impl {
   std::vector<ConstraintRow> trial_rows;  // at the trial state of the projection
   detail::ConstraintSolver solver;        // factorised at the current state
   Eigen::VectorXd projection_impulse;     // warm start of the position projection
+  // The last step's constraint impulses (joint_reaction()): the position stage's mu_p along the
+  // rows at its start (G_n, kept in step_start_rows) and the velocity stage's -nu along the rows
+  // at its end (G_n+1, rows); both N s per row. has_reaction: a step has been taken.
+  std::vector<ConstraintRow> step_start_rows;
+  Eigen::VectorXd step_position_impulse, step_velocity_impulse;
+  bool has_reaction = false;
+  // Spring-dampers as evaluated at the last force evaluation and at the one before (the step's
+  // start and end: the two half kicks apply these).
+  std::vector<ElementEvaluation> spring_evaluations, previous_spring_evaluations;
   int last_iterations = 0;
 
   // Loads at the current time: forces of elements and gravity, and the external loads as set.
@@ -111,7 +120,7 @@ struct MultibodySystem::Impl {
   void evaluate_rows(std::vector<ConstraintRow>& out) const;
   void apply_impulse(const std::vector<ConstraintRow>& r, const Eigen::VectorXd& impulse,
                      std::vector<Vector3>& velocity, std::vector<Vector3>& momentum) const;
-  void project_velocities();
+  Eigen::VectorXd project_velocities();
   void evaluate_forces(const std::vector<Vector6>& velocities, bool advance_history);
   void update_revolute_angles();
   double mechanical_energy() const;
@@ -154,6 +163,9 @@ MultibodySystem::Impl::Impl(const MultibodyDescription& d, const MultibodySettin
   rows.resize(static_cast<std::size_t>(row));
   trial_rows.resize(static_cast<std::size_t>(row));
   projection_impulse = Eigen::VectorXd::Zero(row);
+  step_start_rows.resize(static_cast<std::size_t>(row));
+  step_position_impulse = Eigen::VectorXd::Zero(row);
+  step_velocity_impulse = Eigen::VectorXd::Zero(row);
   for (const SpringDamper& sp : d.springs) springs.push_back(detail::make_spring_model(sp, bodies));
   for (const RotationalSpringDamper& r : d.rotational_springs) {
     rotational_springs.push_back({r.joint, r.stiffness, r.damping, r.free_angle});
@@ -184,6 +196,7 @@ MultibodySystem::Impl::Impl(const MultibodyDescription& d, const MultibodySettin
   rotational_history.resize(rotational_springs.size());
   limit_history.resize(limits.size());
   evaluate_forces(current_velocities(), true);
+  previous_spring_evaluations = spring_evaluations;
   initial_mechanical = mechanical_energy();
   double kinetic = 0.0;
   double potential_scale = 0.0;
@@ -232,8 +245,10 @@ void MultibodySystem::Impl::apply_impulse(const std::vector<ConstraintRow>& r,
   }
 }
 
-void MultibodySystem::Impl::project_velocities() {
-  if (rows.empty()) return;
+// Removes the velocity components that violate the constraints (least kinetic-energy change) and
+// returns the impulse multipliers nu (the applied impulse is -G^T nu).
+Eigen::VectorXd MultibodySystem::Impl::project_velocities() {
+  if (rows.empty()) return Eigen::VectorXd();
   const std::vector<Vector6> u = current_velocities();
   Eigen::VectorXd gu(static_cast<Eigen::Index>(rows.size()));
   for (std::size_t i = 0; i < rows.size(); ++i)
@@ -249,6 +264,7 @@ void MultibodySystem::Impl::project_velocities() {
     bodies[b].velocity = velocity[b];
     bodies[b].set_angular_momentum_world(momentum[b]);
   }
+  return nu;
 }
 
 void MultibodySystem::Impl::update_revolute_angles() {
@@ -289,6 +305,7 @@ void MultibodySystem::Impl::evaluate_forces(const std::vector<Vector6>& velociti
   };
   spring_elastic = limit_elastic = buffer_elastic = 0.0;
   engaged.clear();
+  spring_evaluations.resize(springs.size());
   auto engage = [&](ElementKind kind, std::size_t index, const JacobianRow& row, double stiffness,
                     double damping) {
     if (stiffness > 0.0 || damping > 0.0) {
@@ -302,6 +319,7 @@ void MultibodySystem::Impl::evaluate_forces(const std::vector<Vector6>& velociti
               {ElementKind::spring, static_cast<int>(i), description.springs[i].name, 0.0});
     }
     apply(e);
+    spring_evaluations[i] = e;
     account(e, spring_history[i]);
     spring_elastic += e.energy;
     engage(ElementKind::spring, i, e.row, springs[i].stiffness, springs[i].damping);
@@ -691,6 +709,7 @@ void MultibodySystem::Impl::finish_step() {
   if (!in_step) throw std::logic_error("MultibodySystem::finish_step called without begin_step");
   const double h = settings.time_step;
   const std::size_t n = bodies.size();
+  previous_spring_evaluations = spring_evaluations;
   evaluate_forces(predicted_velocity, true);
   for (std::size_t b = 0; b < n; ++b) {
     RigidBodyState& body = bodies[b];
@@ -699,11 +718,15 @@ void MultibodySystem::Impl::finish_step() {
     body.set_angular_momentum_world(half_momentum[b] +
                                     0.5 * h * (internal_torque[b] + external_torque[b]));
   }
-  std::swap(rows, trial_rows);  // the rows at the new configuration
+  // The rows at the new configuration; those of the step's start kept for joint_reaction().
+  std::swap(step_start_rows, rows);
+  std::swap(rows, trial_rows);
   if (!rows.empty()) {
     solver.factorize(rows, bodies, settings.redundancy_tolerance);
-    project_velocities();
+    step_position_impulse = projection_impulse;
+    step_velocity_impulse = -project_velocities();  // the velocity stage applies -G^T nu
   }
+  has_reaction = true;
   // Work of external loads (trapezoidal on the step's displacement and rotation) and the absolute
   // work of gravity and external loads, for the blow-up criterion.
   const Vector3 g = to_eigen(description.gravity);
@@ -859,6 +882,81 @@ BufferOutput MultibodySystem::buffer_output(int buffer) const {
   out.crushed = b.state.crushed;
   out.absorbed_energy = b.state.crush_work;
   out.elastic_energy = b.last.elastic_energy;
+  return out;
+}
+
+JointReaction MultibodySystem::joint_reaction(int joint) const {
+  if (joint < 0 || static_cast<std::size_t>(joint) >= impl_->joints.size()) {
+    throw std::out_of_range(fmt::format("multibody: joint index {} out of range", joint));
+  }
+  if (impl_->in_step) {
+    throw std::logic_error("MultibodySystem::joint_reaction called between begin_step and finish_step");
+  }
+  const Impl& m = *impl_;
+  const detail::JointModel& j = m.joints[static_cast<std::size_t>(joint)];
+  const detail::JointPose end = detail::joint_pose(j, m.bodies);
+  JointReaction out;
+  out.point_a = to_vec3(end.point_a);
+  out.point_b = to_vec3(end.point_b);
+  if (!m.has_reaction) return out;
+  // Each stage's generalized force on the two bodies, J^T impulse per row.
+  struct Stage {
+    Vector3 fa = Vector3::Zero(), ta = Vector3::Zero(), fb = Vector3::Zero(), tb = Vector3::Zero();
+  };
+  auto stage = [&](const std::vector<ConstraintRow>& rows, const Eigen::VectorXd& impulse) {
+    Stage st;
+    for (int r = j.first_row; r < j.first_row + j.row_count(); ++r) {
+      const ConstraintRow& row = rows[static_cast<std::size_t>(r)];
+      const double mu = impulse[r];
+      st.fa += row.ja.head<3>() * mu;
+      st.ta += row.ja.tail<3>() * mu;
+      st.fb += row.jb.head<3>() * mu;
+      st.tb += row.jb.tail<3>() * mu;
+    }
+    return st;
+  };
+  const Stage start = stage(m.step_start_rows, m.step_position_impulse);
+  const Stage finish = stage(m.rows, m.step_velocity_impulse);
+  // The joint's arms at the step's start (the bodies' poses saved by begin_step).
+  auto start_arm = [&](int body, const Vector3& local) -> Vector3 {
+    if (body == ground_body) return local;
+    return m.start_orientation[static_cast<std::size_t>(body)].toRotationMatrix() * local;
+  };
+  const Vector3 arm_a0 = start_arm(j.body_a, j.local_point_a);
+  const Vector3 arm_b0 = start_arm(j.body_b, j.local_point_b);
+  const double inv_h = 1.0 / m.settings.time_step;
+  out.force_on_a = to_vec3((start.fa + finish.fa) * inv_h);
+  out.torque_on_a = to_vec3((start.ta + finish.ta) * inv_h);
+  out.force_on_b = to_vec3((start.fb + finish.fb) * inv_h);
+  out.torque_on_b = to_vec3((start.tb + finish.tb) * inv_h);
+  // Moment about the joint point P of a force f with torque T about the centre C:
+  // T + (C - P) x f = T - arm x f (arm = P - C; for ground arm = P and T about the origin), each
+  // stage about the point where it acted.
+  out.moment_on_a = to_vec3((start.ta - arm_a0.cross(start.fa) + finish.ta - end.arm_a.cross(finish.fa)) * inv_h);
+  out.moment_on_b = to_vec3((start.tb - arm_b0.cross(start.fb) + finish.tb - end.arm_b.cross(finish.fb)) * inv_h);
+  return out;
+}
+
+SpringOutput MultibodySystem::spring_output(int spring) const {
+  if (spring < 0 || static_cast<std::size_t>(spring) >= impl_->springs.size()) {
+    throw std::out_of_range(fmt::format("multibody: spring index {} out of range", spring));
+  }
+  const std::size_t i = static_cast<std::size_t>(spring);
+  const ElementEvaluation& e = impl_->spring_evaluations[i];
+  const detail::SpringModel& m = impl_->springs[i];
+  const detail::BodyPose a = detail::body_pose(impl_->bodies, m.body_a);
+  const detail::BodyPose b = detail::body_pose(impl_->bodies, m.body_b);
+  SpringOutput out;
+  out.length = e.coordinate;
+  out.rate = e.rate;
+  out.tension = -e.force;  // the generalized force conjugate to the length is minus the tension
+  out.force_on_a = to_vec3(e.row.ja.head<3>() * e.force);
+  out.force_on_b = to_vec3(e.row.jb.head<3>() * e.force);
+  const ElementEvaluation& p = impl_->previous_spring_evaluations[i];
+  out.mean_force_on_a = to_vec3(0.5 * (p.row.ja.head<3>() * p.force + e.row.ja.head<3>() * e.force));
+  out.mean_force_on_b = to_vec3(0.5 * (p.row.jb.head<3>() * p.force + e.row.jb.head<3>() * e.force));
+  out.point_a = to_vec3(a.position + a.rotation * m.local_a);
+  out.point_b = to_vec3(b.position + b.rotation * m.local_b);
   return out;
 }
 

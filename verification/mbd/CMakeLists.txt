@@ -11,6 +11,7 @@ touchdown_add_test(NAME mbd_stability_tests SOURCES stability_test.cpp LIBS touc
 touchdown_add_test(NAME mbd_rigid_body_tests SOURCES rigid_body_test.cpp LIBS touchdown_mbd Eigen3::Eigen)
 touchdown_add_test(NAME mbd_force_element_tests SOURCES force_element_test.cpp LIBS touchdown_mbd)
 touchdown_add_test(NAME mbd_validation_tests SOURCES validation_test.cpp LIBS touchdown_mbd)
+touchdown_add_test(NAME mbd_reaction_tests SOURCES reaction_test.cpp LIBS touchdown_mbd)
 # The lander's multibody system comes from the lander library (tests may link both; the mbd
 # library itself does not depend on it).
 if(TARGET touchdown_lander)

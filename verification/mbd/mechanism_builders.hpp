@@ -45,4 +45,33 @@ inline Joint pin(const std::string& name, int a, int b, Vec3 point, Vec3 axis = 
   return j;
 }
 
+// Crank-rocker four-bar (Grashof: 0.5 + 2.0 <= 2.0 + 1.5): ground pivots O2 = 0 and O4 = (2, 0),
+// crank 0.5 m, coupler 2.0 m, rocker 1.5 m, all pins along z. 4 x 5 = 20 equations on 3 x 6 = 18
+// coordinates with one freedom: rank 17, three equations redundant.
+// Gravity along -y.
+inline MultibodyDescription four_bar(double crank_angle, double crank_rate, double gravity) {
+  const double a = 0.5, b = 2.0, c = 1.5;
+  const Vec3 o2{0, 0, 0}, o4{2.0, 0, 0};
+  const Vec3 pa{a * std::cos(crank_angle), a * std::sin(crank_angle), 0};
+  // B: intersection of |B - A| = b and |B - O4| = c, upper branch.
+  const Vec3 d = o4 - pa;
+  const double dist = norm(d);
+  const double along = (b * b - c * c + dist * dist) / (2 * dist);
+  const double off = std::sqrt(b * b - along * along);
+  const Vec3 e = d / dist;
+  const Vec3 pb = pa + along * e + off * Vec3{-e.y, e.x, 0};
+  MultibodyDescription m;
+  m.gravity = {0.0, -gravity, 0.0};
+  m.bodies.push_back(test::slender_link("crank", o2, pa, 1.0));
+  m.bodies.push_back(test::slender_link("coupler", pa, pb, 2.0));
+  m.bodies.push_back(test::slender_link("rocker", o4, pb, 1.5));
+  m.bodies[0].angular_velocity = {0, 0, crank_rate};
+  m.bodies[0].velocity = cross(Vec3{0, 0, crank_rate}, m.bodies[0].position);
+  m.joints.push_back(test::pin("O2", ground_body, 0, o2));
+  m.joints.push_back(test::pin("A", 0, 1, pa));
+  m.joints.push_back(test::pin("B", 1, 2, pb));
+  m.joints.push_back(test::pin("O4", ground_body, 2, o4));
+  return m;
+}
+
 }  // namespace touchdown::mbd::test

@@ -95,6 +95,42 @@ struct BufferOutput {
   double elastic_energy = 0.0;       ///< J, stored now
 };
 
+/// What a load cell in a joint reads: the constraint reaction (the Lagrange multipliers' force)
+/// on each of the joint's two bodies, world frame, as the mean over the last step (see
+/// MultibodySystem::joint_reaction for which multipliers and why). It is the constraint part
+/// only: a force element acting on the joint's coordinate (a honeycomb buffer in a prismatic
+/// joint, a joint-limit stop, a rotational spring-damper) is reported by its own output
+/// (buffer_output(); the rotational ones are pure torques about the axis). Newton's third law
+/// holds for the forces: force_on_a = -force_on_b (each constraint row's linear parts are
+/// opposite); the torques about the bodies' own centres differ by the arm.
+struct JointReaction {
+  Vec3 force_on_a;   ///< N, on body_a (ground: on the ground frame)
+  Vec3 torque_on_a;  ///< N m, about body_a's centre of mass (ground: about the world origin)
+  Vec3 force_on_b;   ///< N
+  Vec3 torque_on_b;  ///< N m, about body_b's centre of mass (ground: about the world origin)
+  Vec3 point_a;      ///< world, m: the joint's point on body_a now
+  Vec3 point_b;      ///< world, m: the joint's point on body_b now (= point_a up to the
+                     ///< position tolerance except for distance joints)
+  Vec3 moment_on_a;  ///< N m, the reaction's moment on body_a about point_a
+  Vec3 moment_on_b;  ///< N m, the reaction's moment on body_b about point_b
+};
+
+/// What a translational spring-damper does: now (the forces applied at the last force evaluation:
+/// the end of the last step, or construction; the damping part with the second-order predicted
+/// velocities the integrator used), and as the mean over the last step (the mean of its forces at
+/// the step's start and end, which the step's two half kicks apply: the same footing as
+/// JointReaction, so that the two add up in a body's momentum balance).
+struct SpringOutput {
+  double length = 0.0;   ///< m
+  double rate = 0.0;     ///< m/s, d(length)/dt
+  double tension = 0.0;  ///< N, stiffness (length - free_length) + damping rate (negative: push)
+  Vec3 force_on_a;       ///< N, world, acting at point_a: tension along a -> b
+  Vec3 force_on_b;       ///< N, world, acting at point_b: -force_on_a
+  Vec3 mean_force_on_a;  ///< N, over the last step (now, before the first step)
+  Vec3 mean_force_on_b;  ///< N
+  Vec3 point_a, point_b;  ///< world attachment points now, m
+};
+
 /// Stable-step estimates for the stiffest state of every element (buffers at the hard stop, limit
 /// stops in contact). Per element: 2/omega_e (sqrt(1 + zeta^2) - zeta) with omega_e^2 = k_e w_e,
 /// w_e the element's effective inverse mass with the joints in place. Coupled: 2/omega_max of all
@@ -149,6 +185,24 @@ class MultibodySystem {
   /// fixed: 0. Zero at the initial configuration except for distance joints.
   double joint_coordinate(int joint) const;
   BufferOutput buffer_output(int buffer) const;
+  /// The constraint reaction of a joint over the last step [t_n, t_n+1]: its constraint impulse
+  /// divided by h, from BOTH stages' multipliers, the position stage's (the impulse G_n^T mu_p that
+  /// starts the step, on the rows at t_n) and the velocity stage's (G_n+1^T (-nu) that ends it, on
+  /// the rows at t_n+1). Why both: each stage's multiplier alone is only a first-order estimate of
+  /// the reaction at its end of the step (the velocity stage's lambda_v = -2 nu / h differs from
+  /// lambda(t_n+1) by h times the rate of the constraint's curvature term,
+  /// docs/theory/multibody.md section 3a; measured: the error halves, not quarters, with h), while
+  /// their mean is the impulse the integrator applied: every body's momentum change over the
+  /// step is h (mean applied loads + mean reactions) to round-off, and it is a second-order
+  /// estimate of the reaction at mid-step t_n + h/2. Zero before the first step. The moments are
+  /// each stage's about the joint point where it acted, averaged. In a statically indeterminate
+  /// closed loop (constraint_rank() < constraint_count()) the split between the joints of the
+  /// loop is the solver's (the leading independent rows carry it), not physical; the sum of the
+  /// reactions on a body is. Throws std::out_of_range for a bad index; std::logic_error between
+  /// begin_step() and finish_step().
+  JointReaction joint_reaction(int joint) const;
+  /// Throws std::out_of_range for a bad index.
+  SpringOutput spring_output(int spring) const;
   MultibodyEnergy energy() const;
   /// Largest |residual| of the position / velocity constraints now (m or dimensionless; m/s or
   /// rad/s).
