@@ -372,6 +372,7 @@ LanderModel build_lander_model(const LanderDescription& d) {
         // An axial tube: E A / L (its bending is not carried by a spring).
         strut.stiffness = d.material.youngs_modulus * d.secondary.area() /
                           norm(g.attachment - g.corners[s]);
+        ids.secondary_springs[static_cast<std::size_t>(s)] = static_cast<int>(mb.springs.size());
         mb.springs.push_back(strut);
       }
     }

@@ -67,8 +67,10 @@ struct PenaltyGround {
 };
 
 /// One coupled step: move, compute the ground force on each footpad's lowest point at the new
-/// pose (translation only: the pads hardly turn in these landings), finish.
-inline void step_on_ground(MultibodySystem& system, const PenaltyGround& ground) {
+/// pose (translation only: the pads hardly turn in these landings), finish. Returns the vertical
+/// ground force on each footpad (N), the load of the step's end.
+inline std::array<double, 4> step_on_ground(MultibodySystem& system, const PenaltyGround& ground) {
+  std::array<double, 4> forces{};
   system.begin_step();
   for (std::size_t leg = 0; leg < 4; ++leg) {
     const int pad = ground.footpad_bodies[leg];
@@ -79,8 +81,10 @@ inline void step_on_ground(MultibodySystem& system, const PenaltyGround& ground)
       force = std::max(0.0, ground.stiffness * penetration - ground.damping * s.velocity.z);
     }
     system.set_external_load(pad, {0.0, 0.0, force}, {0.0, 0.0, 0.0});
+    forces[leg] = force;
   }
   system.finish_step();
+  return forces;
 }
 
 }  // namespace touchdown::mbd::test

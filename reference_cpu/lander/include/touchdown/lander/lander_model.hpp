@@ -28,6 +28,9 @@ struct LegIndices {
   int upper_body = -1, lower_body = -1, footpad_body = -1;
   int hinge_joint = -1, slider_joint = -1, ankle_joint = -1;
   int buffer = -1;
+  /// The two secondary struts' axial springs (into MultibodyDescription::springs; body_a the
+  /// cabin, body_b the upper cylinder).
+  std::array<int, 2> secondary_springs{-1, -1};
   int footpad_mesh = -1;  ///< into LanderModel::meshes
 };
 
