@@ -7,6 +7,12 @@ fixed before any result was looked at and is not tuned), and optionally plots th
     python3 validation/analyse_drop.py /tmp/val/r45_dt05 /tmp/val/r60_dt05 ... [--plot out.png]
 
 Each argument is a run's path stem: STEM.csv and STEM.yaml must exist.
+
+A second table gives the three readings of "the load on one leg" (docs/validation.md, "What is
+measured") side by side, raw and 5 ms: the soil's force on the footpad (leg{k}_fz), the primary
+strut's axial force (buffer_force{k}) and the leg's force on the cabin (cabin_fz{k}), each the
+largest over the legs. Runs written before these columns existed (only buffer_force0) and rigid
+runs (nan: no legs) show '-' where a reading is missing.
 """
 import argparse
 import csv
@@ -45,6 +51,32 @@ def moving_average_peak(t, y, window):
     return best
 
 
+def leg_reading_peaks(d, prefix, suffix=''):
+    """(raw peak, 5 ms peak) in N of the largest leg's column prefix + k + suffix (k = 0..3), or
+    None when the run has no such column or only nan (rigid lander). A leg whose column is absent
+    is skipped, so an old file with buffer_force0 alone gives leg 0's."""
+    raw, smooth, found = 0.0, 0.0, False
+    for k in range(4):
+        y = d.get(f'{prefix}{k}{suffix}')
+        if y is None or any(v != v for v in y):  # v != v: nan
+            continue
+        found = True
+        raw = max(raw, max(y))
+        smooth = max(smooth, moving_average_peak(d['time'], y, WINDOW_S))
+    return (raw, smooth) if found else None
+
+
+def readings_row(stem, d, rigid=False):
+    """One row of the three-readings table (kN): footpad, primary strut, leg on cabin. `rigid`:
+    the rigid lander (summary fidelity: rigid), whose buffer_force0 column is a placeholder 0."""
+    cells = []
+    for peaks in (leg_reading_peaks(d, 'leg', '_fz'),
+                  None if rigid else leg_reading_peaks(d, 'buffer_force'),
+                  None if rigid else leg_reading_peaks(d, 'cabin_fz')):
+        cells.append('-' if peaks is None else f'{peaks[0] / 1e3:.1f} / {peaks[1] / 1e3:.1f}')
+    return f"| {stem.split('/')[-1]} | " + ' | '.join(cells) + ' |'
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument('stems', nargs='+')
@@ -53,9 +85,10 @@ def main():
     print('| run | soil | spheres | dt (s) | peak leg force raw / 5 ms (kN) | pad penetration mean of legs / max leg (mm) '
           '| COM descent (mm) | buffer strokes (mm) | crush / soil dissipated (kJ) | broken bonds | closure | wall (s) |')
     print('|---|---|---|---|---|---|---|---|---|---|---|---|')
-    series = {}
+    series, summaries = {}, {}
     for stem in args.stems:
         s = read_summary(stem + '.yaml')
+        summaries[stem] = s
         d = read_series(stem + '.csv')
         series[stem] = d
         smooth = max(moving_average_peak(d['time'], d[f'leg{k}_fz'], WINDOW_S) for k in range(4))
@@ -74,6 +107,12 @@ def main():
               f"{float(s['max_com_descent_mm']):.1f} | {min(strokes):.0f}-{max(strokes):.0f} | "
               f"{float(s['buffer_crush_work_J']) / 1e3:.1f} / {float(s['soil_dissipated_J']) / 1e3:.1f} | "
               f"{s['broken_bonds']} | {float(s['max_closure']):.1e} | {float(s['wall_s']):.0f} |")
+    print()
+    print('| run | soil on footpad raw / 5 ms (kN) | primary strut axial (buffer) raw / 5 ms (kN) '
+          '| leg on cabin F_z raw / 5 ms (kN) |')
+    print('|---|---|---|---|')
+    for stem, d in series.items():
+        print(readings_row(stem, d, rigid=summaries[stem].get('fidelity') == 'rigid'))
     if args.plot:
         import matplotlib
         matplotlib.use('Agg')

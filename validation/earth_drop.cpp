@@ -9,7 +9,12 @@
 // them, the dishes' contact meshes following their shells, as the paper's own simulation; or
 // rigid) dropped on it through coupling::LanderLanding. Prints and writes: per-leg soil force, footpad
 // penetration (the lowest point of each dish below where it first touched the soil), centre-of-mass
-// descent, buffer strokes and forces, the energy ledger and its closure.
+// descent, buffer strokes and forces, the energy ledger and its closure. The three readings of
+// "the load on one leg" (docs/validation.md, "What is measured"): the soil's force on the footpad
+// (leg{k}_fz), the primary strut's axial force (buffer_force{k}, the honeycomb's) and the force the
+// leg puts on the cabin at its hinge and secondary-strut corners (cabin_fz{k} vertical, cabin_f{k}
+// magnitude; lander::leg_force_on_cabin), the last two only where the lander has legs (not
+// --fidelity rigid: nan there).
 //
 // The same driver runs the lunar 4-0 landing with --mass 1000 --speed 4 --gravity 1.63.
 //
@@ -58,6 +63,7 @@
 #include "touchdown/dem_setup/clump_mass_shares.hpp"
 #include "touchdown/errors.hpp"
 #include "touchdown/lander/lander_model.hpp"
+#include "touchdown/lander/leg_loads.hpp"
 #include "touchdown/regolith/bed_generator.hpp"
 #include "touchdown/regolith/bed_statistics.hpp"
 #include "touchdown/regolith/bond_creation.hpp"
@@ -780,12 +786,19 @@ int run(const Options& o) {
     csv.open(o.csv);
     csv << "time,leg0_fz,leg1_fz,leg2_fz,leg3_fz,total_fz,cabin_vz,com_descent,pen0,pen1,pen2,pen3,"
            "stroke0,stroke1,stroke2,stroke3,buffer_force0,buffer_crush_work,broken_bonds,closure,strut_fz_total,"
-           "soil_bonded,rolling_friction\n";
+           "soil_bonded,rolling_friction,buffer_force1,buffer_force2,buffer_force3,cabin_fz0,cabin_fz1,"
+           "cabin_fz2,cabin_fz3,cabin_f0,cabin_f1,cabin_f2,cabin_f3\n";
   }
   std::array<double, 4> contact_height{};
   std::array<bool, 4> touched{};
   std::array<double, 4> max_pen{}, pen{};
   std::array<double, 4> peak_fz{}, peak_buffer_force{}, peak_strut{};
+  // The leg's force on the cabin (hinge reaction + secondary struts), every step; nan without legs.
+  const bool legs_jointed = lander::has_leg_joints(model);
+  const double not_applicable = std::numeric_limits<double>::quiet_NaN();
+  std::array<Vec3, 4> cabin_force{};
+  std::array<double, 4> buffer_force{}, peak_cabin_force{}, peak_cabin_fz{};
+  double peak_cabin_any = 0.0, time_of_peak_cabin = 0.0;
   double max_descent = 0.0, time_of_max_descent = 0.0, time_of_peak = 0.0, peak_leg = 0.0;
   double rest_time = -1.0;
   double max_overlap_seen = 0.0;  // sampled at the 20 report times
@@ -842,7 +855,21 @@ int run(const Options& o) {
         time_of_peak = s.time;
       }
       if (buffer_count > 0) {
-        peak_buffer_force[k] = std::max(peak_buffer_force[k], bodies.buffer_output(model.legs[k].buffer).force);
+        buffer_force[k] = lander::primary_strut_axial_force(bodies, model, static_cast<int>(k));
+        peak_buffer_force[k] = std::max(peak_buffer_force[k], buffer_force[k]);
+      } else {
+        buffer_force[k] = not_applicable;
+      }
+      if (legs_jointed) {
+        cabin_force[k] = lander::leg_force_on_cabin(bodies, model, static_cast<int>(k));
+        peak_cabin_force[k] = std::max(peak_cabin_force[k], norm(cabin_force[k]));
+        peak_cabin_fz[k] = std::max(peak_cabin_fz[k], cabin_force[k].z);
+        if (norm(cabin_force[k]) > peak_cabin_any) {
+          peak_cabin_any = norm(cabin_force[k]);
+          time_of_peak_cabin = s.time;
+        }
+      } else {
+        cabin_force[k] = {not_applicable, not_applicable, not_applicable};
       }
     }
     max_ledger_closure = std::max(max_ledger_closure, std::fabs(s.energies.closure_error()));
@@ -860,14 +887,18 @@ int run(const Options& o) {
     if (csv && (n % 4 == 0 || n == steps)) {
       const coupling::CoupledEnergy ce = landing.simulation().energy();
       csv << fmt::format("{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},"
-                         "{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{},{:.3e},{:.6e},{},{:g}\n",
+                         "{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{},{:.3e},{:.6e},{},{:g},"
+                         "{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}\n",
                          s.time, s.leg_force[0].z, s.leg_force[1].z, s.leg_force[2].z, s.leg_force[3].z,
                          s.total_force.z, s.cabin_velocity.z, s.impact_depth, pen[0], pen[1], pen[2],
                          pen[3], s.buffer_stroke[0], s.buffer_stroke[1], s.buffer_stroke[2],
                          s.buffer_stroke[3],
-                         buffer_count > 0 ? bodies.buffer_output(model.legs[0].buffer).force : 0.0,
+                         buffer_count > 0 ? buffer_force[0] : 0.0,  // 0 at rigid, as before
                          ce.bodies.buffer_crush_work, ce.soil.broken_bonds, s.closure_error,
-                         s.total_strut_force.z, o.bonds ? 1 : 0, o.rolling_friction);
+                         s.total_strut_force.z, o.bonds ? 1 : 0, o.rolling_friction, buffer_force[1],
+                         buffer_force[2], buffer_force[3], cabin_force[0].z, cabin_force[1].z,
+                         cabin_force[2].z, cabin_force[3].z, norm(cabin_force[0]), norm(cabin_force[1]),
+                         norm(cabin_force[2]), norm(cabin_force[3]));
     }
     if (stop_code != 0) break;
     if (n % report == 0) {
@@ -1004,6 +1035,22 @@ int run(const Options& o) {
                       1e-3 * peak_strut[3], 1e-3 * sum.peak_total_strut_force, sum.max_strut_contacts);
   text += fmt::format("peak_buffer_force_kN: [{:.3f}, {:.3f}, {:.3f}, {:.3f}]\n", 1e-3 * peak_buffer_force[0],
                       1e-3 * peak_buffer_force[1], 1e-3 * peak_buffer_force[2], 1e-3 * peak_buffer_force[3]);
+  // The leg's force on the cabin (every step; its 5 ms moving average is analyse_drop.py's, from
+  // the CSV's cabin_fz columns like the pad force's).
+  if (legs_jointed) {
+    text += fmt::format("leg_cabin_force: hinge reaction + secondary struts on the cabin body (multibody{})\n"
+                        "peak_leg_cabin_force_kN: [{:.3f}, {:.3f}, {:.3f}, {:.3f}]\n"
+                        "peak_leg_cabin_fz_kN: [{:.3f}, {:.3f}, {:.3f}, {:.3f}]\n"
+                        "peak_leg_cabin_force_max_kN: {:.3f}\npeak_leg_cabin_force_time_s: {:.5f}\n",
+                        flexible ? "; the FEM structures ride on the bodies and do not carry it" : "",
+                        1e-3 * peak_cabin_force[0], 1e-3 * peak_cabin_force[1], 1e-3 * peak_cabin_force[2],
+                        1e-3 * peak_cabin_force[3], 1e-3 * peak_cabin_fz[0], 1e-3 * peak_cabin_fz[1],
+                        1e-3 * peak_cabin_fz[2], 1e-3 * peak_cabin_fz[3], 1e-3 * peak_cabin_any,
+                        time_of_peak_cabin);
+  } else {
+    text += "leg_cabin_force: not applicable (rigid lander: one body, no legs)\n"
+            "peak_leg_cabin_force_kN: not applicable\npeak_leg_cabin_fz_kN: not applicable\n";
+  }
   text += fmt::format("max_pad_penetration_mm: [{:.2f}, {:.2f}, {:.2f}, {:.2f}]\nmean_max_pad_penetration_mm: {:.2f}\n"
                       "final_mean_pad_penetration_mm: {:.2f}\n",
                       1e3 * max_pen[0], 1e3 * max_pen[1], 1e3 * max_pen[2], 1e3 * max_pen[3],
@@ -1071,6 +1118,15 @@ int run(const Options& o) {
               "%.1f s wall\n",
               o.fidelity.c_str(), o.strut_contacts ? "touch the soil" : "off", 1e-3 * peak_leg, 1e3 * max_pen_all, 1e3 * mean_max_pen, 1e3 * max_descent, sum.max_closure_error,
               max_ledger_closure, seconds);
+  if (legs_jointed) {
+    std::printf("the load on one leg, three readings (largest over the legs, every step): soil on the footpad %.1f kN, "
+                "primary strut axial (buffer) %.1f kN, leg on the cabin %.1f kN (F_z %.1f kN)\n",
+                1e-3 * peak_leg, 1e-3 * *std::max_element(peak_buffer_force.begin(), peak_buffer_force.end()),
+                1e-3 * peak_cabin_any, 1e-3 * *std::max_element(peak_cabin_fz.begin(), peak_cabin_fz.end()));
+  } else {
+    std::printf("the load on one leg: soil on the footpad %.1f kN; primary strut and leg-on-cabin readings not "
+                "applicable (rigid lander)\n", 1e-3 * peak_leg);
+  }
   if (!o.summary.empty()) {
     std::ofstream out(o.summary);
     out << text;
