@@ -192,6 +192,12 @@ run s10_E45_seed4_spring tj1_angle 0.045 4 0.05 1e-5 $S10_TJ1 --absorbing-model 
 # W8: the flexible level on bed 4. PREDICTION: within 5 % of W4 (flexible against buffered was
 # within 2 % on the s4 rows; the stiffer soil loads the structure faster, hence the wider bound).
 run s10_E45_seed4_flex   tj1_angle 0.045 4 0.05 1e-5 $S10_TJ1 --fidelity flexible --threads "$THREADS"
+# W9, W10: the paper's split on beds 4 and 3 (added after W5 and the bed-2 row, which crushed the
+# second stage on every leg: buffer axial 90 kN, pad 5 ms 139-155 kN, 85.9 / 108.8 mm). PREDICTION
+# (from those two): the same on both beds; pad 5 ms force 125-160 kN, penetration (mean of the
+# legs) 70-105 mm, strokes 100-190 mm, no leg at the 200 mm stop.
+run s10_E45_seed4_s100   tj1_angle 0.045 4 0.05 1e-5 $S10_SOIL --stage1-stroke 0.1
+run s10_E45_seed3_s100   tj1_angle 0.045 3 0.05 1e-5 $S10_SOIL --stage1-stroke 0.1
 # --- Session 9 rows (docs/validation.md, "Session 9"); run only them with ONLY=s9_. The TJ-1-angle
 # soil of the s8 rows (2.0 dimers, elastic-plastic mu_r 1.5, random placement, 0.2 m first stage,
 # absorbing floor and sides) with a grain E STIFF_E (default 1.22e10 Pa = 250 x Table 1's) instead
