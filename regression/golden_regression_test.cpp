@@ -62,8 +62,15 @@ bool regenerating() {
   return flag != nullptr && std::string(flag) == "1";
 }
 
+// TOUCHDOWN_GOLDEN_DIR in the environment overrides the source path compiled in, for binaries run
+// on another machine than the one they were built on (cuda/scripts/device_check.sh sets it).
+std::string golden_dir() {
+  const char* dir = std::getenv("TOUCHDOWN_GOLDEN_DIR");
+  return dir != nullptr && *dir != '\0' ? std::string(dir) : std::string(TOUCHDOWN_GOLDEN_DIR);
+}
+
 std::string golden_path(const std::string& case_name) {
-  return std::string(TOUCHDOWN_GOLDEN_DIR) + "/" + case_name + ".yaml";
+  return golden_dir() + "/" + case_name + ".yaml";
 }
 
 double largest_magnitude(const std::vector<Vec3>& values) {

@@ -59,13 +59,9 @@ if has tests; then
     grep -E "FAILED|Failure" "$OUT/$t.log" | head -20 | tee -a "$OUT/summary.txt"
   done
   # The goldens: cuda_double and cuda_mixed variants (the CPU variants run in CI). The test reads
-  # regression/goldens from the source path it was built in; binaries carried from another
-  # checkout get that path linked to this one when it does not exist here.
-  golden_dir=$(strings "$BUILD/regression/regression_golden_test" 2>/dev/null | grep -m1 '/regression/goldens$')
-  if [[ -n $golden_dir && ! -e $golden_dir && -d regression/goldens ]]; then
-    root=$(dirname "$(dirname "$golden_dir")")
-    mkdir -p "$(dirname "$root")" && ln -s "$PWD" "$root" && echo "linked $root -> $PWD (goldens)" | tee -a "$OUT/summary.txt"
-  fi
+  # regression/goldens from TOUCHDOWN_GOLDEN_DIR when set (binaries built in another checkout), else
+  # from the source path it was built in.
+  export TOUCHDOWN_GOLDEN_DIR=$PWD/regression/goldens
   timeout 600 "$BUILD/regression/regression_golden_test" --gtest_filter='*cuda*' \
     >"$OUT/regression_golden_test.log" 2>&1
   echo "regression_golden_test (cuda variants): rc=$? $(grep -E '^\[  (PASSED|FAILED|SKIPPED) ' "$OUT/regression_golden_test.log" | tr '\n' ' ')" \
@@ -185,5 +181,8 @@ if has variants; then
 fi
 log "done"
 # At most 8 files come back from $OUT: pack the logs into one archive.
-tar -czf "$OUT/logs.tar.gz" -C "$OUT" --exclude=logs.tar.gz --exclude=summary.txt --exclude='*.csv' . 2>/dev/null
+# One archive per invocation (named by its stages), so that a second invocation with the same OUT
+# keeps the first one's logs.
+archive=logs_$(echo $stages | tr ' ' '_').tar.gz
+tar -czf "$OUT/$archive" -C "$OUT" --exclude='logs*.tar.gz' --exclude=summary.txt --exclude='*.csv' . 2>/dev/null
 find "$OUT" -name '*.log' -delete
