@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "backend_compare.hpp"
+#include "../split_mix.hpp"
 #include "backend_targets.hpp"
 #include "touchdown/clump_pose.hpp"
 #include "touchdown/cpu_dem_backend.hpp"
@@ -73,17 +74,7 @@ ClumpTemplate bent_trimer(double r) {
   return t;
 }
 
-/// Uniform numbers in [0, 1) (SplitMix64).
-struct Random {
-  std::uint64_t state;
-  double uniform() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    z ^= z >> 31;
-    return static_cast<double>(z >> 11) * 0x1.0p-53;
-  }
-};
+using Random = verification::SplitMix;
 
 /// A walled box (floor and four side walls) of clumps of three shapes and free spheres, falling
 /// at different speeds under tilted gravity so that the layers run into each other, the floor

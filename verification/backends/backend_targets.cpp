@@ -6,26 +6,12 @@
 #include <cstring>
 
 #include "touchdown/cuda_backend.hpp"
+#include "../split_mix.hpp"
 
 namespace touchdown::backend_tests {
 namespace {
 
-/// SplitMix64: portable, so the scenes are the same everywhere.
-class SplitMix {
- public:
-  explicit SplitMix(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-  double symmetric() { return 2.0 * uniform() - 1.0; }
-
- private:
-  std::uint64_t state_;
-};
+using verification::SplitMix;
 
 Material material(double youngs_modulus, const BedOptions& o) {
   Material m;

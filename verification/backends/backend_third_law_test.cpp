@@ -39,6 +39,7 @@
 #include <string>
 #include <vector>
 
+#include "../split_mix.hpp"
 #include "backend_targets.hpp"
 #include "touchdown/clump_pose.hpp"
 #include "touchdown/cpu_dem_backend.hpp"
@@ -84,17 +85,9 @@ struct Case {
   bool torques_cancel = false;     ///< friction 0: the torques are the rolling torques alone
 };
 
-/// SplitMix64 numbers in [0, 1) and [-1, 1).
-struct Random {
-  std::uint64_t state;
-  double uniform() {
-    std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
-    z ^= z >> 31;
-    return static_cast<double>(z >> 11) * 0x1.0p-53;
-  }
-  double symmetric() { return 2.0 * uniform() - 1.0; }
+/// The scenes' random numbers (SplitMix64), with the vectors the pairs need.
+struct Random : verification::SplitMix {
+  using SplitMix::SplitMix;
   Vec3 vector(double half_width) {
     return {half_width * symmetric(), half_width * symmetric(), half_width * symmetric()};
   }

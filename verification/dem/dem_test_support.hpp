@@ -10,26 +10,9 @@
 
 #include "touchdown/backend.hpp"
 #include "touchdown/scene.hpp"
+#include "../split_mix.hpp"
 
 namespace touchdown::verification {
-
-/// SplitMix64: a small portable pseudo-random generator, so that test scenes are the same on
-/// every platform.
-class SplitMix {
- public:
-  explicit SplitMix(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t next() {
-    std::uint64_t z = (state_ += 0x9e3779b97f4a7c15ULL);
-    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
-    z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
-    return z ^ (z >> 31);
-  }
-  /// Uniform in [0, 1).
-  double uniform() { return static_cast<double>(next() >> 11) * 0x1.0p-53; }
-
- private:
-  std::uint64_t state_;
-};
 
 /// A backend that implements only the interface's pure virtual members (no particles, no
 /// steps): for the interface's defaults and for functions that must refuse another backend.
