@@ -8,6 +8,8 @@
 
 #include <fmt/format.h>
 
+#include "touchdown/lander/leg_loads.hpp"
+
 namespace touchdown::coupling {
 namespace {
 
@@ -178,6 +180,17 @@ void LanderLanding::sample() {
     s.total_strut_force += simulation_.capsule_load(c).force;
     s.strut_contacts += simulation_.capsule_contact_count(c);
   }
+  // The legs' own readings (lander/leg_loads.hpp); the rigid lander has no legs: NaN, as the
+  // validation driver writes them (docs/landing.md, "Output").
+  const bool legs_jointed = lander::has_leg_joints(lander_);
+  const double not_applicable = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 0; k < 4; ++k) {
+    const int leg = static_cast<int>(k);
+    s.buffer_force[k] =
+        legs_jointed ? lander::primary_strut_axial_force(bodies, lander_, leg) : not_applicable;
+    s.cabin_force[k] = legs_jointed ? lander::leg_force_on_cabin(bodies, lander_, leg)
+                                    : Vec3{not_applicable, not_applicable, not_applicable};
+  }
   s.cabin_velocity = bodies.body_state(0).velocity;
   s.centre_of_mass_height = centre_of_mass_height();
   if (summary_.first_contact_time < 0.0 && norm(s.total_force) > 0.0) {
@@ -197,6 +210,19 @@ void LanderLanding::sample() {
       summary_.peak_leg_force_time[k] = s.time;
     }
     summary_.max_buffer_stroke[k] = std::max(summary_.max_buffer_stroke[k], s.buffer_stroke[k]);
+    if (legs_jointed) {
+      if (s.buffer_force[k] > summary_.peak_buffer_force[k]) {
+        summary_.peak_buffer_force[k] = s.buffer_force[k];
+        summary_.peak_buffer_force_time[k] = s.time;
+      }
+      if (norm(s.cabin_force[k]) > summary_.peak_cabin_force[k]) {
+        summary_.peak_cabin_force[k] = norm(s.cabin_force[k]);
+        summary_.peak_cabin_force_time[k] = s.time;
+      }
+    } else {
+      summary_.peak_buffer_force[k] = summary_.peak_buffer_force_time[k] = not_applicable;
+      summary_.peak_cabin_force[k] = summary_.peak_cabin_force_time[k] = not_applicable;
+    }
     summary_.max_footpad_penetration[k] =
         std::max(summary_.max_footpad_penetration[k], s.footpad_penetration[k]);
   }

@@ -2,7 +2,9 @@
 /// with buffers, landing vertically on four small soil patches (one under each footpad, in
 /// static mesh-walled boxes on a common floor). The total momentum balances to round-off, the
 /// energy of soil and lander (with the buffers' crush work) closes, the buffers crush, and the
-/// outputs (per-leg force, impact depth) are consistent with each other.
+/// outputs (per-leg force, impact depth) are consistent with each other; the legs' forces on the
+/// cabin close the cabin's momentum balance every step and the buffer force is the multibody
+/// system's (NaN for both at the rigid level).
 
 #include <algorithm>
 #include <cmath>
@@ -40,6 +42,13 @@ struct LandingRun {
   double momentum_residual = 0.0;
   double impulse_scale = 0.0;
   double crush_work = 0.0;
+  // The legs' readings in the sample (LandingSample::buffer_force, cabin_force), every step:
+  double cabin_balance_worst = 0.0;  // largest |sum of legs on cabin + m_c g - m_c dv_c/h|, N
+  double cabin_force_peak = 0.0;     // largest |sum of the legs' forces on the cabin|, N
+  double buffer_mismatch = 0.0;      // largest |buffer_force - buffer_output(...).force|, N
+  double buffer_force_peak = 0.0;    // largest buffer_force of any leg, N
+  bool readings_nan = true;          // every reading NaN (the rigid level's "no legs")
+  double cabin_weight = 0.0;         // m_c |g|, N
 };
 
 LandingRun land(lander::LanderFidelity fidelity, double duration) {
@@ -51,10 +60,35 @@ LandingRun land(lander::LanderFidelity fidelity, double duration) {
   const Vec3 p0 = sim.linear_momentum();
   LandingRun run;
   const auto steps = static_cast<std::int64_t>(duration / soil.time.step);
-  for (std::int64_t n = 0; n < steps; ++n) {
-    landing.advance(1);
+  const lander::LanderModel& model = landing.lander();
+  const double cabin_mass = model.multibody.bodies[0].mass;
+  const Vec3 gravity = sim.bodies().description().gravity;
+  const double h = soil.time.step * sim.multi_rate_steps();
+  run.cabin_weight = cabin_mass * norm(gravity);
+  for (std::int64_t n = 0; n < steps; n += sim.multi_rate_steps()) {
+    const Vec3 v_before = landing.last().cabin_velocity;
+    landing.advance(sim.multi_rate_steps());
     run.momentum_residual =
         std::max(run.momentum_residual, norm(sim.linear_momentum() - p0 - sim.external_impulse()));
+    const coupling::LandingSample& s = landing.last();
+    Vec3 on_cabin;
+    for (std::size_t k = 0; k < 4; ++k) {
+      on_cabin += s.cabin_force[k];
+      run.readings_nan = run.readings_nan && std::isnan(s.buffer_force[k]) &&
+                         std::isnan(s.cabin_force[k].x) && std::isnan(s.cabin_force[k].y) &&
+                         std::isnan(s.cabin_force[k].z);
+      const int buffer = model.legs[k].buffer;
+      if (buffer >= 0) {
+        run.buffer_mismatch = std::max(
+            run.buffer_mismatch, std::fabs(s.buffer_force[k] - sim.bodies().buffer_output(buffer).force));
+        run.buffer_force_peak = std::max(run.buffer_force_peak, s.buffer_force[k]);
+      }
+    }
+    // The cabin (body 0) carries no soil contact: its momentum changes by the legs' impulses
+    // and its weight's over the step.
+    const Vec3 residual = on_cabin + cabin_mass * gravity - (cabin_mass / h) * (s.cabin_velocity - v_before);
+    run.cabin_balance_worst = std::max(run.cabin_balance_worst, norm(residual));
+    run.cabin_force_peak = std::max(run.cabin_force_peak, norm(on_cabin));
   }
   run.impulse_scale = norm(sim.external_impulse()) + norm(p0);
   run.summary = landing.summary();
@@ -71,6 +105,15 @@ LandingRun land(lander::LanderFidelity fidelity, double duration) {
               run.summary.max_buffer_stroke[2], run.summary.max_buffer_stroke[3], run.crush_work,
               run.last.cabin_velocity.z, run.summary.max_closure_error, run.momentum_residual,
               run.impulse_scale);
+  std::printf("%s: legs on cabin: peak |sum| %.1f N, largest |sum + m_c g - m_c dv_c/h| %.3e N "
+              "(cabin %.1f kg, h %.3e s); peak buffer force %.1f N (vs buffer_output %.1e N); "
+              "summary peaks buffer %.1f %.1f %.1f %.1f N, cabin %.1f %.1f %.1f %.1f N\n",
+              lander::to_string(fidelity), run.cabin_force_peak, run.cabin_balance_worst,
+              cabin_mass, h, run.buffer_force_peak, run.buffer_mismatch,
+              run.summary.peak_buffer_force[0], run.summary.peak_buffer_force[1],
+              run.summary.peak_buffer_force[2], run.summary.peak_buffer_force[3],
+              run.summary.peak_cabin_force[0], run.summary.peak_cabin_force[1],
+              run.summary.peak_cabin_force[2], run.summary.peak_cabin_force[3]);
   return run;
 }
 
@@ -89,6 +132,25 @@ TEST(LanderLanding, BufferedLanderOnFourPatchesBalancesMomentumAndEnergy) {
   // fall of the pads through the patches (0.1 m of soil above the floor) plus the strokes.
   EXPECT_GT(r.summary.max_impact_depth, 0.0);
   EXPECT_LT(r.summary.max_impact_depth, 0.1 + 0.1 + 0.02);
+  // The legs' readings in the sample: not NaN at this level, the buffer's force is the
+  // multibody system's of that step (a copy: exact), and the four legs' forces on the cabin
+  // close the cabin's momentum balance. They are the step's impulses / h that the integrator
+  // applied, so the balance closes to the round-off of m_c dv_c / h (P_c = 162 kg m/s, an ulp
+  // of 3e-14, over h = 1.2e-4 s: 2.4e-10 N; measured 7e-10 N) and of the multipliers' solve;
+  // 1e-5 N bounds it, as in mbd_lander_test's leg balance. A missing secondary strut (a share
+  // of a leg's 1.3 kN peak), a reaction of the wrong sign, or the step's end force instead of
+  // its mean fails by far more.
+  EXPECT_FALSE(r.readings_nan);
+  EXPECT_EQ(r.buffer_mismatch, 0.0);
+  EXPECT_LT(r.cabin_balance_worst, 1e-5);
+  // The legs stop the cabin's 1 m/s descent: they push harder than its weight at some instant;
+  // each buffer crushed (strokes above), so its force reached the honeycomb's 1 kN first stage.
+  EXPECT_GT(r.cabin_force_peak, r.cabin_weight);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_GE(r.summary.peak_buffer_force[k], 1.0e3 * (1.0 - 1e-9)) << "leg " << k;
+    EXPECT_GT(r.summary.peak_cabin_force[k], 0.0) << "leg " << k;
+    EXPECT_GE(r.summary.peak_cabin_force_time[k], r.summary.first_contact_time) << "leg " << k;
+  }
 }
 
 TEST(LanderLanding, RigidLanderLoadsItsLegsHarderThanTheBufferedOne) {
@@ -96,6 +158,12 @@ TEST(LanderLanding, RigidLanderLoadsItsLegsHarderThanTheBufferedOne) {
   const LandingRun buffered = land(lander::LanderFidelity::rigid_with_buffers, 0.12);
   EXPECT_LT(rigid.momentum_residual, 1e-12 * rigid.impulse_scale);
   EXPECT_LT(rigid.summary.max_closure_error, 1e-3);
+  // One body, no legs: the buffer and cabin readings are NaN, samples and summary alike.
+  EXPECT_TRUE(rigid.readings_nan);
+  for (std::size_t k = 0; k < 4; ++k) {
+    EXPECT_TRUE(std::isnan(rigid.summary.peak_buffer_force[k])) << "leg " << k;
+    EXPECT_TRUE(std::isnan(rigid.summary.peak_cabin_force[k])) << "leg " << k;
+  }
   // The paper's Table 2 trend (EDEM rigid lander 132 kN against 94 kN with buffers): the buffers
   // cap the leg force near their crush force, the rigid legs meet the soil's full reaction.
   const double rigid_peak = *std::max_element(rigid.summary.peak_leg_force.begin(),

@@ -82,6 +82,14 @@ struct LandingSample {
   std::size_t strut_contacts = 0;
   std::array<double, 4> buffer_stroke{};    ///< m (0 for the rigid lander)
   std::array<double, 4> buffer_absorbed{};  ///< honeycomb crush work, J
+  /// The two other readings of each leg's load (docs/theory/lander.md, "Leg loads";
+  /// lander/leg_loads.hpp): the primary strut's axial force (the buffer's honeycomb and hard
+  /// stop, compression positive, N; MultibodySystem::buffer_output(...).force), and the force the
+  /// leg puts on the cabin at its hinge and secondary-strut corners (world, N; the mean over the
+  /// last multibody step, lander::leg_force_on_cabin). NaN at the rigid level (one body, no
+  /// legs), as the validation driver writes them.
+  std::array<double, 4> buffer_force{};
+  std::array<Vec3, 4> cabin_force{};
   double closure_error = 0.0;          ///< of the coupled energy balance (relative)
   LandingEnergies energies;            ///< the ledger now
 };
@@ -108,6 +116,12 @@ struct LandingSummary {
   std::size_t max_strut_contacts = 0;      ///< most strut contacts at one sample
   std::array<double, 4> max_footpad_penetration{};  ///< m
   std::array<double, 4> max_buffer_stroke{};
+  /// Largest buffer_force and |cabin_force| of each leg over the samples, N, with their times
+  /// (s); NaN at the rigid level (no legs).
+  std::array<double, 4> peak_buffer_force{};
+  std::array<double, 4> peak_buffer_force_time{};
+  std::array<double, 4> peak_cabin_force{};
+  std::array<double, 4> peak_cabin_force_time{};
   double max_closure_error = 0.0;
   LedgerInstant ledger_instant = LedgerInstant::max_total_force;
   LandingEnergies ledger;  ///< at the ledger instant (time -1 until contact)
