@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <map>
@@ -144,6 +145,15 @@ std::vector<io::HistoryColumn> landing_columns() {
   // leg forces above), their sum and the struts' contact count (zeros without strut contacts).
   for (int k = 0; k < 4; ++k) c.push_back({fmt::format("strut{}_force", k), "N"});
   c.insert(c.end(), {{"total_strut_force", "N"}, {"strut_contacts", "1"}});
+  // The two other readings of each leg's load (docs/theory/lander.md, "Leg loads"): the primary
+  // strut's axial force and the leg's force on the cabin (magnitude, along -gravity, world
+  // components); NaN at the rigid level (no legs).
+  for (int k = 0; k < 4; ++k) c.push_back({fmt::format("buffer{}_force", k), "N"});
+  for (int k = 0; k < 4; ++k) c.push_back({fmt::format("cabin{}_force", k), "N"});
+  for (int k = 0; k < 4; ++k) c.push_back({fmt::format("cabin{}_force_up", k), "N"});
+  for (const char* axis : {"x", "y", "z"}) {
+    for (int k = 0; k < 4; ++k) c.push_back({fmt::format("cabin{}_force_{}", k, axis), "N"});
+  }
   return c;
 }
 
@@ -168,6 +178,12 @@ std::vector<double> landing_row(const coupling::LanderLanding& landing, const Ve
                      static_cast<double>(soil.mesh_contacts().size())});
   for (const Vec3& f : s.strut_force) r.push_back(norm(f));
   r.insert(r.end(), {norm(s.total_strut_force), static_cast<double>(s.strut_contacts)});
+  r.insert(r.end(), s.buffer_force.begin(), s.buffer_force.end());
+  for (const Vec3& f : s.cabin_force) r.push_back(norm(f));  // NaN stays NaN
+  for (const Vec3& f : s.cabin_force) r.push_back(dot(f, up));
+  for (const Vec3& f : s.cabin_force) r.push_back(f.x);
+  for (const Vec3& f : s.cabin_force) r.push_back(f.y);
+  for (const Vec3& f : s.cabin_force) r.push_back(f.z);
   return r;
 }
 
@@ -218,6 +234,14 @@ std::vector<io::LandingValue> summary_values(const coupling::LandingSummary& s,
   }
   v.push_back({"peak_total_strut_force", s.peak_total_strut_force, "N"});
   v.push_back({"max_strut_contacts", static_cast<double>(s.max_strut_contacts), "1"});
+  for (int k = 0; k < 4; ++k) {  // NaN at the rigid level (no legs)
+    v.push_back({fmt::format("peak_buffer{}_force", k), s.peak_buffer_force[k], "N"});
+    v.push_back({fmt::format("peak_buffer{}_force_time", k), s.peak_buffer_force_time[k], "s"});
+  }
+  for (int k = 0; k < 4; ++k) {
+    v.push_back({fmt::format("peak_cabin{}_force", k), s.peak_cabin_force[k], "N"});
+    v.push_back({fmt::format("peak_cabin{}_force_time", k), s.peak_cabin_force_time[k], "s"});
+  }
   v.push_back({"max_coupled_closure_error", s.max_closure_error, "1"});
   v.push_back({"wall_seconds", wall, "s"});
   return v;
@@ -473,6 +497,20 @@ int command_run_landing(const RunOptions& options, const io::SceneFile& scene) {
              "contacts at most\n",
              strut_peaks[0], strut_peaks[1], strut_peaks[2], strut_peaks[3],
              s.peak_total_strut_force, s.max_strut_contacts);
+  if (std::isnan(s.peak_buffer_force[0])) {
+    fmt::print("  buffer force     not applicable (rigid lander: no legs)\n");
+    fmt::print("  leg on cabin     not applicable (rigid lander: no legs)\n");
+  } else {
+    fmt::print("  buffer force     {:.2f} {:.2f} {:.2f} {:.2f} kN peak (primary struts, axial)\n",
+               1e-3 * s.peak_buffer_force[0], 1e-3 * s.peak_buffer_force[1],
+               1e-3 * s.peak_buffer_force[2], 1e-3 * s.peak_buffer_force[3]);
+    fmt::print("  leg on cabin     {:.2f} {:.2f} {:.2f} {:.2f} kN peak (at {:.4f} {:.4f} {:.4f} "
+               "{:.4f} s)\n",
+               1e-3 * s.peak_cabin_force[0], 1e-3 * s.peak_cabin_force[1],
+               1e-3 * s.peak_cabin_force[2], 1e-3 * s.peak_cabin_force[3],
+               s.peak_cabin_force_time[0], s.peak_cabin_force_time[1], s.peak_cabin_force_time[2],
+               s.peak_cabin_force_time[3]);
+  }
   fmt::print("  impact depth     {:.1f} mm max, {:.1f} mm at the end (centre of mass, after first "
              "contact)\n",
              1e3 * s.max_impact_depth, 1e3 * landing->last().impact_depth);

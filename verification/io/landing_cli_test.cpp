@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <fstream>
 #include <map>
@@ -172,6 +173,39 @@ TEST(LandingCli, RunWritesParticlesLandingSeriesAndLedger) {
     if (contacts[r] == 0.0) {
       EXPECT_EQ(total_strut[r], 0.0) << "row " << r;  // no contact, no force
     }
+  }
+  // The legs' other two readings (rigid_with_buffers: finite): the primary strut's axial force
+  // and the leg's force on the cabin, its magnitude, component along -gravity (z here) and world
+  // components, consistent with each other to the CSV's 10 digits; each column's largest value
+  // at most the summary's peak over every multibody step. Before the first contact (the 1 mm
+  // clearance at 1 m/s: the first row at t = 0) the lander falls freely and no leg carries a
+  // load: zero to the joints' round-off (mbd_lander_test's free flight: below 1e-3 N).
+  EXPECT_NE(summary.find("leg on cabin"), std::string::npos) << summary;
+  for (int k = 0; k < 4; ++k) {
+    const std::vector<double>& buffer = series.at(fmt::format("buffer{}_force", k));
+    const std::vector<double>& cabin = series.at(fmt::format("cabin{}_force", k));
+    const std::vector<double>& up = series.at(fmt::format("cabin{}_force_up", k));
+    const std::vector<double>& fx = series.at(fmt::format("cabin{}_force_x", k));
+    const std::vector<double>& fy = series.at(fmt::format("cabin{}_force_y", k));
+    const std::vector<double>& fz = series.at(fmt::format("cabin{}_force_z", k));
+    for (const std::vector<double>* column : {&buffer, &cabin, &up, &fx, &fy, &fz}) {
+      ASSERT_EQ(column->size(), rows) << k;
+    }
+    for (std::size_t r = 0; r < rows; ++r) {
+      ASSERT_TRUE(std::isfinite(buffer[r]) && std::isfinite(cabin[r])) << k << " row " << r;
+      EXPECT_NEAR(cabin[r], std::sqrt(fx[r] * fx[r] + fy[r] * fy[r] + fz[r] * fz[r]),
+                  1e-9 * cabin[r] + 1e-12) << k << " row " << r;
+      EXPECT_EQ(up[r], fz[r]) << k << " row " << r;
+    }
+    EXPECT_LT(cabin[0], 1e-3) << k;
+    EXPECT_LT(std::fabs(buffer[0]), 1e-3) << k;  // its elastic part's round-off (2e-8 N seen)
+    const double buffer_peak = ledger.at(fmt::format("summary.peak_buffer{}_force", k));
+    const double cabin_peak = ledger.at(fmt::format("summary.peak_cabin{}_force", k));
+    EXPECT_LE(*std::max_element(buffer.begin(), buffer.end()), buffer_peak * (1.0 + 1e-9)) << k;
+    EXPECT_LE(*std::max_element(cabin.begin(), cabin.end()), cabin_peak * (1.0 + 1e-9)) << k;
+    // The pads hit the spheres: every leg carries load, pushing the cabin up.
+    EXPECT_GT(cabin_peak, 0.0) << k;
+    EXPECT_GT(*std::max_element(up.begin(), up.end()), 0.0) << k;
   }
 }
 

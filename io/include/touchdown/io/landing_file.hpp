@@ -14,7 +14,8 @@
 ///                       instant (closed runs); /ledger_final the same at the last step
 ///
 /// Columns may be added within version 1 (the struts' strut{k}_force, total_strut_force and
-/// strut_contacts and the summary's peak_strut{k}_force were): readers find a column by name in
+/// strut_contacts and the summary's peak_strut{k}_force were, then the legs' buffer{k}_force and
+/// cabin{k}_force... with peak_buffer{k}_force and peak_cabin{k}_force): readers find a column by name in
 /// /time_series's `columns` (and the CSV's header), never by position; a renamed or removed
 /// column or a changed layout raises format_version.
 ///
