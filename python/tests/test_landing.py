@@ -14,7 +14,7 @@ from touchdown.reader import RunFileError
 PNG_SIGNATURE = b"\x89PNG\r\n\x1a\n"
 
 
-def landing_columns(struts: bool = True):
+def landing_columns(struts: bool = True, readings: bool = True):
     c = [("time", "s"), ("step", "1")]
     c += [(f"leg{k}_force", "N") for k in range(4)] + [(f"leg{k}_force_up", "N") for k in range(4)]
     c += [("total_force", "N"), ("total_force_up", "N"), ("cabin_vx", "m/s"), ("cabin_vy", "m/s"),
@@ -29,14 +29,22 @@ def landing_columns(struts: bool = True):
     if struts:
         c += [(f"strut{k}_force", "N") for k in range(4)]
         c += [("total_strut_force", "N"), ("strut_contacts", "1")]
+    if struts and readings:
+        c += [(f"buffer{k}_force", "N") for k in range(4)]
+        c += [(f"cabin{k}_force", "N") for k in range(4)]
+        c += [(f"cabin{k}_force_up", "N") for k in range(4)]
+        c += [(f"cabin{k}_force_{axis}", "N") for axis in "xyz" for k in range(4)]
     return c
 
 
-def write_landing(path: Path, rows: int = 50, struts: bool = True) -> None:
+def write_landing(path: Path, rows: int = 50, struts: bool = True, readings: bool = True,
+                  rigid: bool = False) -> None:
     """A half-sine impact of 10 ms per leg (leg k peaking at 10 (k + 1) kN) and a ledger; with
     `struts`, leg 1's struts touch (a 2 kN half-sine over 5-15 ms) and the summary has the peaks
-    per leg (without: a file written before the struts' columns)."""
-    columns = landing_columns(struts)
+    per leg (without: a file written before the struts' columns); with `readings`, the legs'
+    buffer force (the pad force capped at the honeycomb's 15 kN) and force on the cabin (0.8 of
+    the pad force, up, with a lateral 0.1) and their peaks, NaN throughout with `rigid`."""
+    columns = landing_columns(struts, readings)
     t = np.linspace(0.0, 0.02, rows)
     pulse = np.where(t < 0.01, np.sin(np.pi * t / 0.01), 0.0)
     values = {name: np.zeros(rows) for name, _ in columns}
@@ -53,6 +61,21 @@ def write_landing(path: Path, rows: int = 50, struts: bool = True) -> None:
         values["strut1_force"] = 2e3 * strut
         values["total_strut_force"] = values["strut1_force"]
         values["strut_contacts"] = np.where(strut > 0.0, 3.0, 0.0)
+    has_readings = struts and readings
+    if has_readings:
+        for k in range(4):
+            pad = values[f"leg{k}_force"]
+            values[f"buffer{k}_force"] = np.minimum(pad, 1.5e4)
+            values[f"cabin{k}_force_x"] = 0.1 * pad
+            values[f"cabin{k}_force_y"] = np.zeros(rows)
+            values[f"cabin{k}_force_z"] = 0.8 * pad
+            values[f"cabin{k}_force_up"] = values[f"cabin{k}_force_z"]
+            values[f"cabin{k}_force"] = np.hypot(0.1 * pad, 0.8 * pad)
+        if rigid:
+            for name, _ in columns:
+                if name.startswith(("buffer", "cabin")) and name.endswith(("_force", "_up", "_x",
+                                                                           "_y", "_z")):
+                    values[name] = np.full(rows, np.nan)
     string = h5py.string_dtype()
     with h5py.File(path, "w") as f:
         f.attrs["format"] = "touchdown-landing"
@@ -73,6 +96,11 @@ def write_landing(path: Path, rows: int = 50, struts: bool = True) -> None:
                 s.attrs[f"peak_strut{k}_force"] = float(values[f"strut{k}_force"].max())
             s.attrs["peak_total_strut_force"] = float(values["total_strut_force"].max())
             s.attrs["max_strut_contacts"] = float(values["strut_contacts"].max())
+        if has_readings and rows:
+            for k in range(4):
+                for name in ("buffer", "cabin"):
+                    s.attrs[f"peak_{name}{k}_force"] = (np.nan if rigid else
+                                                        float(values[f"{name}{k}_force"].max()))
         ledger = f.create_group("ledger")
         for key, value in [("time", 0.005), ("E0", 1000.0), ("E1", 0.0), ("E2", 600.0),
                            ("E3", 0.0), ("E4", 400.0), ("E4_over_E0", 0.4), ("E4_measured", 400.0),
@@ -159,3 +187,53 @@ def test_a_run_file_is_not_a_landing_file(synthetic_run, tmp_path):
         empty = tmp_path / "empty_landing.h5"
         write_landing(empty, rows=0)
         plot_landing(empty, tmp_path / "x")
+
+
+def png_height(path: Path) -> int:
+    """Height in pixels from the PNG's IHDR chunk (bytes 20-24, big-endian)."""
+    return int.from_bytes(path.read_bytes()[20:24], "big")
+
+
+def test_landing_reader_gives_the_legs_buffer_and_cabin_forces(landing_file):
+    landing = Landing(landing_file)
+    assert landing.has_leg_readings
+    buffer, cabin, up = landing.buffer_forces(), landing.cabin_forces(), landing.cabin_forces_up()
+    assert buffer.shape == cabin.shape == up.shape == (4, 50)
+    assert landing.cabin_force_vectors().shape == (4, 50, 3)
+    assert landing.units["buffer2_force"] == "N" and landing.units["cabin3_force_up"] == "N"
+    # Leg k's pad peaks at 10 (k + 1) kN: the buffer caps at 15 kN from leg 1 on.
+    assert buffer.max(axis=1) == pytest.approx([1e4, 1.5e4, 1.5e4, 1.5e4], rel=1e-2)
+    assert np.linalg.norm(landing.cabin_force_vectors(), axis=-1) == pytest.approx(cabin)
+    peaks = landing.peak_leg_readings()
+    assert peaks["buffer"] == pytest.approx(buffer.max(axis=1))
+    assert peaks["cabin"] == pytest.approx(cabin.max(axis=1))
+
+
+def test_a_rigid_landing_has_nan_leg_readings_and_the_two_panel_plot(tmp_path):
+    # The rigid lander is one body: no buffers, no hinge; the columns are there, NaN.
+    path = tmp_path / "rigid_landing.h5"
+    write_landing(path, rigid=True)
+    landing = Landing(path)
+    assert "buffer0_force" in landing.series
+    assert not landing.has_leg_readings
+    assert np.all(np.isnan(landing.buffer_forces())) and np.all(np.isnan(landing.cabin_forces()))
+    assert np.all(np.isnan(landing.peak_leg_readings()["cabin"]))
+    out_rigid, out_legs = tmp_path / "rigid", tmp_path / "legs"
+    assert main([str(path), "-o", str(out_rigid)]) == 0
+    legs = tmp_path / "legs_landing.h5"
+    write_landing(legs)
+    assert main([str(legs), "-o", str(out_legs)]) == 0
+    # The forces figure gains the legs' panel only where they apply (7 in against 10 in tall).
+    assert png_height(out_rigid / "landing_forces.png") < png_height(out_legs / "landing_forces.png")
+
+
+def test_a_landing_file_without_leg_readings_still_reads_and_plots(tmp_path):
+    # Files written before the legs' readings (the same format version 1).
+    path = tmp_path / "older_landing.h5"
+    write_landing(path, readings=False)
+    landing = Landing(path)
+    assert landing.has_struts and not landing.has_leg_readings
+    assert landing.buffer_forces().shape == (4, 50)
+    assert np.all(np.isnan(landing.buffer_forces()))
+    assert np.all(np.isnan(landing.peak_leg_readings()["buffer"]))
+    assert main([str(path), "-o", str(tmp_path / "plots")]) == 0

@@ -242,6 +242,24 @@ def test_a_landing_writes_its_timing(landing_run):
     assert total > 0 and parts == pytest.approx(total, rel=1e-12)
 
 
+def test_a_landing_writes_the_legs_buffer_and_cabin_forces(landing_run):
+    # rigid_with_buffers: the primary struts' axial forces and the legs' forces on the cabin are
+    # in the file, finite, the vector's magnitude and up component (z here) consistent to
+    # round-off, and the summary's peaks (over every multibody step) at least the rows' maxima.
+    from touchdown.landing import Landing
+    landing = Landing(landing_run / "landing_landing.h5")
+    assert landing.has_leg_readings
+    buffer, cabin, up = landing.buffer_forces(), landing.cabin_forces(), landing.cabin_forces_up()
+    vectors = landing.cabin_force_vectors()
+    assert np.all(np.isfinite(buffer)) and np.all(np.isfinite(vectors))
+    np.testing.assert_allclose(np.linalg.norm(vectors, axis=-1), cabin, rtol=1e-12, atol=1e-12)
+    np.testing.assert_array_equal(up, vectors[..., 2])
+    peaks = landing.peak_leg_readings()
+    assert np.all(peaks["buffer"] >= buffer.max(axis=1))
+    assert np.all(peaks["cabin"] >= cabin.max(axis=1))
+    assert np.all(up.max(axis=1) > 0.0)  # every pad meets its sphere: the legs push the cabin up
+
+
 def test_xdmf_mesh_grids_point_at_datasets_of_the_right_shape(landing_run):
     root = ET.parse(landing_run / "landing.xdmf").getroot()
     collections = {c.get("Name"): c for c in root.findall("./Domain/Grid")}

@@ -8,6 +8,7 @@ several instants (the paper's Fig. 13).
     from touchdown.landing import Landing
     landing = Landing("runs/lunar_quick/lunar_quick_landing.h5")
     landing.series["leg0_force"], landing.ledger["E4_over_E0"], landing.strut_forces()
+    landing.buffer_forces(), landing.cabin_forces_up(), landing.peak_leg_readings()
 """
 
 from __future__ import annotations
@@ -120,6 +121,55 @@ class Landing:
                 out[k] = float(forces[k].max())
         return out
 
+    @property
+    def has_leg_readings(self) -> bool:
+        """True when the file has the legs' other two readings (buffer{k}_force, cabin{k}_force,
+        cabin{k}_force_up, cabin{k}_force_x/_y/_z; files written before them, same format version,
+        lack them) and they apply (NaN throughout at the rigid level: no legs)."""
+        if not all(f"buffer{k}_force" in self.series and f"cabin{k}_force" in self.series
+                   for k in range(LEGS)):
+            return False
+        return bool(np.any(np.isfinite(self.buffer_forces())))
+
+    def _per_leg(self, pattern: str) -> np.ndarray:
+        rows = self.series["time"].size
+        return np.array([self.series.get(pattern.format(k), np.full(rows, np.nan))
+                         for k in range(LEGS)])
+
+    def buffer_forces(self) -> np.ndarray:
+        """(4, rows) the primary struts' axial forces (the buffers', compression positive), N;
+        NaN at the rigid level and for a file without the columns."""
+        return self._per_leg("buffer{}_force")
+
+    def cabin_forces(self) -> np.ndarray:
+        """(4, rows) magnitudes of each leg's force on the cabin (hinge + secondary struts), N;
+        NaN at the rigid level and for a file without the columns."""
+        return self._per_leg("cabin{}_force")
+
+    def cabin_forces_up(self) -> np.ndarray:
+        """(4, rows) each leg's force on the cabin along -gravity (positive: holding it up), N."""
+        return self._per_leg("cabin{}_force_up")
+
+    def cabin_force_vectors(self) -> np.ndarray:
+        """(4, rows, 3) each leg's force on the cabin, world components, N."""
+        return np.stack([self._per_leg("cabin{}_force_" + axis) for axis in "xyz"], axis=-1)
+
+    def peak_leg_readings(self) -> Dict[str, np.ndarray]:
+        """{"buffer", "cabin"}: (4,) peaks per leg over the run from /summary's
+        peak_buffer{k}_force and peak_cabin{k}_force (every multibody step), else the series'
+        maxima (its rows only); NaN where they do not apply."""
+        out = {}
+        for name, series in (("buffer", self.buffer_forces()), ("cabin", self.cabin_forces())):
+            peaks = np.full(LEGS, np.nan)
+            for k in range(LEGS):
+                key = f"peak_{name}{k}_force"
+                if key in self.summary:
+                    peaks[k] = self.summary[key]
+                elif series.shape[1] > 0 and np.any(np.isfinite(series[k])):
+                    peaks[k] = float(np.nanmax(series[k]))
+            out[name] = peaks
+        return out
+
 
 def _save(figure, path: Path, written: List[Path]) -> None:
     figure.tight_layout()
@@ -136,9 +186,15 @@ def _title(landing: Landing) -> str:
 
 
 def plot_forces(landing: Landing, path: Path, written: List[Path]) -> None:
-    """Fig. 12 style: impact force of each leg and the total against time, kN."""
+    """Fig. 12 style: impact force of each leg and the total against time, kN; with the legs'
+    readings in the file (not at the rigid level), a third panel of each leg's push on the cabin
+    and its buffer's axial force."""
     t = landing.series["time"]
-    figure, (legs, total) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
+    readings = landing.has_leg_readings
+    if readings:
+        figure, (legs, total, loads) = plt.subplots(3, 1, figsize=(8, 10), sharex=True)
+    else:
+        figure, (legs, total) = plt.subplots(2, 1, figsize=(8, 7), sharex=True)
     for k, force in enumerate(landing.leg_forces()):
         legs.plot(t, 1e-3 * force, label=f"leg {k + 1}")
     struts = landing.strut_forces()
@@ -150,7 +206,8 @@ def plot_forces(landing: Landing, path: Path, written: List[Path]) -> None:
     legs.grid(True, alpha=0.3)
     legs.set_title(_title(landing))
     total.plot(t, 1e-3 * landing.series["total_force"], color="black", label="total")
-    total.set_xlabel("time (s)")
+    if not readings:
+        total.set_xlabel("time (s)")
     total.set_ylabel("total impact force (kN)")
     total.grid(True, alpha=0.3)
     peak = landing.summary.get("peak_total_force")
@@ -158,6 +215,18 @@ def plot_forces(landing: Landing, path: Path, written: List[Path]) -> None:
         total.axhline(1e-3 * peak, color="grey", linestyle=":",
                       label=f"peak {1e-3 * peak:.1f} kN")
     total.legend(loc="best", fontsize="small")
+    if readings:
+        # The legs' two other readings (docs/theory/lander.md, "Leg loads"): the leg's push on
+        # the cabin along -gravity (solid) and the primary strut's axial force (dashed).
+        for k, force in enumerate(landing.cabin_forces_up()):
+            loads.plot(t, 1e-3 * force, color=f"C{k}", label=f"leg {k + 1} on cabin (up)")
+        for k, force in enumerate(landing.buffer_forces()):
+            loads.plot(t, 1e-3 * force, color=f"C{k}", linestyle="--",
+                       label=f"leg {k + 1} buffer (axial)")
+        loads.set_xlabel("time (s)")
+        loads.set_ylabel("leg load (kN)")
+        loads.legend(loc="best", fontsize="small", ncol=2)
+        loads.grid(True, alpha=0.3)
     _save(figure, path, written)
 
 
