@@ -49,6 +49,7 @@ struct LandingRun {
   double buffer_force_peak = 0.0;    // largest buffer_force of any leg, N
   bool readings_nan = true;          // every reading NaN (the rigid level's "no legs")
   double cabin_weight = 0.0;         // m_c |g|, N
+  double hinge_only_worst = 0.0;     // the same balance with the hinge reactions alone, N
 };
 
 LandingRun land(lander::LanderFidelity fidelity, double duration) {
@@ -71,9 +72,12 @@ LandingRun land(lander::LanderFidelity fidelity, double duration) {
     run.momentum_residual =
         std::max(run.momentum_residual, norm(sim.linear_momentum() - p0 - sim.external_impulse()));
     const coupling::LandingSample& s = landing.last();
-    Vec3 on_cabin;
+    Vec3 on_cabin, hinges;
     for (std::size_t k = 0; k < 4; ++k) {
       on_cabin += s.cabin_force[k];
+      if (model.legs[k].hinge_joint >= 0) {
+        hinges += sim.bodies().joint_reaction(model.legs[k].hinge_joint).force_on_a;
+      }
       run.readings_nan = run.readings_nan && std::isnan(s.buffer_force[k]) &&
                          std::isnan(s.cabin_force[k].x) && std::isnan(s.cabin_force[k].y) &&
                          std::isnan(s.cabin_force[k].z);
@@ -88,6 +92,7 @@ LandingRun land(lander::LanderFidelity fidelity, double duration) {
     // and its weight's over the step.
     const Vec3 residual = on_cabin + cabin_mass * gravity - (cabin_mass / h) * (s.cabin_velocity - v_before);
     run.cabin_balance_worst = std::max(run.cabin_balance_worst, norm(residual));
+    run.hinge_only_worst = std::max(run.hinge_only_worst, norm(residual - on_cabin + hinges));
     run.cabin_force_peak = std::max(run.cabin_force_peak, norm(on_cabin));
   }
   run.impulse_scale = norm(sim.external_impulse()) + norm(p0);
@@ -106,10 +111,10 @@ LandingRun land(lander::LanderFidelity fidelity, double duration) {
               run.last.cabin_velocity.z, run.summary.max_closure_error, run.momentum_residual,
               run.impulse_scale);
   std::printf("%s: legs on cabin: peak |sum| %.1f N, largest |sum + m_c g - m_c dv_c/h| %.3e N "
-              "(cabin %.1f kg, h %.3e s); peak buffer force %.1f N (vs buffer_output %.1e N); "
+              "(cabin %.1f kg, h %.3e s; hinges alone %.1f N); peak buffer force %.1f N (vs buffer_output %.1e N); "
               "summary peaks buffer %.1f %.1f %.1f %.1f N, cabin %.1f %.1f %.1f %.1f N\n",
               lander::to_string(fidelity), run.cabin_force_peak, run.cabin_balance_worst,
-              cabin_mass, h, run.buffer_force_peak, run.buffer_mismatch,
+              cabin_mass, h, run.hinge_only_worst, run.buffer_force_peak, run.buffer_mismatch,
               run.summary.peak_buffer_force[0], run.summary.peak_buffer_force[1],
               run.summary.peak_buffer_force[2], run.summary.peak_buffer_force[3],
               run.summary.peak_cabin_force[0], run.summary.peak_cabin_force[1],
@@ -143,6 +148,9 @@ TEST(LanderLanding, BufferedLanderOnFourPatchesBalancesMomentumAndEnergy) {
   EXPECT_FALSE(r.readings_nan);
   EXPECT_EQ(r.buffer_mismatch, 0.0);
   EXPECT_LT(r.cabin_balance_worst, 1e-5);
+  // The balance sees the struts: with the hinge reactions alone it misses by their share (1.3 kN
+  // measured; 10 N is 1e6 times the bound above).
+  EXPECT_GT(r.hinge_only_worst, 10.0);
   // The legs stop the cabin's 1 m/s descent: they push harder than its weight at some instant;
   // each buffer crushed (strokes above), so its force reached the honeycomb's 1 kN first stage.
   EXPECT_GT(r.cabin_force_peak, r.cabin_weight);
