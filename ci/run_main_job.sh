@@ -56,7 +56,8 @@ The quick lunar landing is done. Where to look:
   runs/lunar_quick/lunar_quick.xdmf          open in ParaView (File > Open, Apply; the soil
                                              frames are a time series: press Play; Point
                                              Gaussian representation, scale by 'radius')
-  runs/lunar_quick/lunar_quick_landing.csv   per-leg and total force, cabin velocity, impact
+  runs/lunar_quick/lunar_quick_landing.csv   per-leg and total force, each leg's buffer force
+                                             and force on the cabin, cabin velocity, impact
                                              depth, footpad penetration, buffer strokes and
                                              energies, the ledger terms, per time step row
   runs/lunar_quick/lunar_quick_ledger.csv    peaks, and the energy ledger E0..E4, E4/E0 with
