@@ -824,7 +824,6 @@ int run(const Options& o) {
   for (std::int64_t n = 1; n <= steps; ++n) {
     const coupling::LandingSample& s = landing.advance(1);
     steps_done = n;
-    const mbd::MultibodySystem& bodies = landing.simulation().bodies();
     bool finite = std::isfinite(s.impact_depth) && std::isfinite(s.cabin_velocity.z);
     for (std::size_t k = 0; k < 4; ++k) finite = finite && std::isfinite(norm(s.leg_force[k]));
     if (!finite) {
@@ -854,14 +853,16 @@ int run(const Options& o) {
         peak_leg = norm(s.leg_force[k]);
         time_of_peak = s.time;
       }
+      // The landing's sample carries both readings (lander::primary_strut_axial_force and
+      // lander::leg_force_on_cabin, nan at the rigid level).
       if (buffer_count > 0) {
-        buffer_force[k] = lander::primary_strut_axial_force(bodies, model, static_cast<int>(k));
+        buffer_force[k] = s.buffer_force[k];
         peak_buffer_force[k] = std::max(peak_buffer_force[k], buffer_force[k]);
       } else {
         buffer_force[k] = not_applicable;
       }
       if (legs_jointed) {
-        cabin_force[k] = lander::leg_force_on_cabin(bodies, model, static_cast<int>(k));
+        cabin_force[k] = s.cabin_force[k];
         peak_cabin_force[k] = std::max(peak_cabin_force[k], norm(cabin_force[k]));
         peak_cabin_fz[k] = std::max(peak_cabin_fz[k], cabin_force[k].z);
         if (norm(cabin_force[k]) > peak_cabin_any) {
