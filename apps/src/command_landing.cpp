@@ -114,7 +114,9 @@ std::vector<double> history_row(const io::SceneFile& scene, const Backend& soil,
   return row;
 }
 
-std::vector<io::HistoryColumn> landing_columns() {
+// `legs`: the lander has legs with joints (not the rigid level); without them the legs' readings
+// do not exist and their columns are not written (no NaN columns in the output).
+std::vector<io::HistoryColumn> landing_columns(bool legs) {
   std::vector<io::HistoryColumn> c{{"time", "s"}, {"step", "1"}};
   for (int k = 0; k < 4; ++k) c.push_back({fmt::format("leg{}_force", k), "N"});
   for (int k = 0; k < 4; ++k) c.push_back({fmt::format("leg{}_force_up", k), "N"});
@@ -147,7 +149,8 @@ std::vector<io::HistoryColumn> landing_columns() {
   c.insert(c.end(), {{"total_strut_force", "N"}, {"strut_contacts", "1"}});
   // The two other readings of each leg's load (docs/theory/lander.md, "Leg loads"): the primary
   // strut's axial force and the leg's force on the cabin (magnitude, along -gravity, world
-  // components); NaN at the rigid level (no legs).
+  // components); absent at the rigid level (no legs).
+  if (!legs) return c;
   for (int k = 0; k < 4; ++k) c.push_back({fmt::format("buffer{}_force", k), "N"});
   for (int k = 0; k < 4; ++k) c.push_back({fmt::format("cabin{}_force", k), "N"});
   for (int k = 0; k < 4; ++k) c.push_back({fmt::format("cabin{}_force_up", k), "N"});
@@ -157,7 +160,7 @@ std::vector<io::HistoryColumn> landing_columns() {
   return c;
 }
 
-std::vector<double> landing_row(const coupling::LanderLanding& landing, const Vec3& up) {
+std::vector<double> landing_row(const coupling::LanderLanding& landing, const Vec3& up, bool legs) {
   const coupling::LandingSample& s = landing.last();
   const coupling::LandingEnergies& l = s.energies;
   const Backend& soil = landing.simulation().soil();
@@ -178,8 +181,9 @@ std::vector<double> landing_row(const coupling::LanderLanding& landing, const Ve
                      static_cast<double>(soil.mesh_contacts().size())});
   for (const Vec3& f : s.strut_force) r.push_back(norm(f));
   r.insert(r.end(), {norm(s.total_strut_force), static_cast<double>(s.strut_contacts)});
+  if (!legs) return r;  // as landing_columns
   r.insert(r.end(), s.buffer_force.begin(), s.buffer_force.end());
-  for (const Vec3& f : s.cabin_force) r.push_back(norm(f));  // NaN stays NaN
+  for (const Vec3& f : s.cabin_force) r.push_back(norm(f));
   for (const Vec3& f : s.cabin_force) r.push_back(dot(f, up));
   for (const Vec3& f : s.cabin_force) r.push_back(f.x);
   for (const Vec3& f : s.cabin_force) r.push_back(f.y);
@@ -213,7 +217,8 @@ void update_strut_peaks(const coupling::LandingSample& s, StrutPeaks& peaks) {
 }
 
 std::vector<io::LandingValue> summary_values(const coupling::LandingSummary& s,
-                                             const StrutPeaks& strut_peaks, double wall) {
+                                             const StrutPeaks& strut_peaks, double wall,
+                                             bool legs) {
   std::vector<io::LandingValue> v;
   for (int k = 0; k < 4; ++k) {
     v.push_back({fmt::format("peak_leg{}_force", k), s.peak_leg_force[k], "N"});
@@ -234,11 +239,11 @@ std::vector<io::LandingValue> summary_values(const coupling::LandingSummary& s,
   }
   v.push_back({"peak_total_strut_force", s.peak_total_strut_force, "N"});
   v.push_back({"max_strut_contacts", static_cast<double>(s.max_strut_contacts), "1"});
-  for (int k = 0; k < 4; ++k) {  // NaN at the rigid level (no legs)
+  for (int k = 0; k < 4 && legs; ++k) {  // absent at the rigid level (no legs)
     v.push_back({fmt::format("peak_buffer{}_force", k), s.peak_buffer_force[k], "N"});
     v.push_back({fmt::format("peak_buffer{}_force_time", k), s.peak_buffer_force_time[k], "s"});
   }
-  for (int k = 0; k < 4; ++k) {
+  for (int k = 0; k < 4 && legs; ++k) {
     v.push_back({fmt::format("peak_cabin{}_force", k), s.peak_cabin_force[k], "N"});
     v.push_back({fmt::format("peak_cabin{}_force_time", k), s.peak_cabin_force_time[k], "s"});
   }
@@ -302,6 +307,8 @@ int command_run_landing(const RunOptions& options, const io::SceneFile& scene) {
     return exit_usage;
   }
   const io::LanderScene& spec = *scene.lander;
+  // The legs' buffer and cabin readings exist where the lander has jointed legs (not rigid).
+  const bool legs = spec.description.fidelity != lander::LanderFidelity::rigid;
   BackendOptions backend_options;
   backend_options.threads = options.threads;
   backend_options.precision =
@@ -375,7 +382,7 @@ int command_run_landing(const RunOptions& options, const io::SceneFile& scene) {
   try {
     io::RunWriter writer(paths, metadata, scene.output.fields, io::history_columns(scene));
     io::LandingWriter landing_writer(
-        landing_paths, landing_columns(),
+        landing_paths, landing_columns(legs),
         {{"scene_file", options.scene},
          {"fidelity", lander::to_string(spec.description.fidelity)},
          {"landing_mode", spec.landing_mode},
@@ -406,7 +413,7 @@ int command_run_landing(const RunOptions& options, const io::SceneFile& scene) {
       }
       if ((force || step >= next_row) && last_row != step) {
         writer.append_history(history_row(scene, soil, initial));
-        landing_writer.append(landing_row(*landing, up));
+        landing_writer.append(landing_row(*landing, up, legs));
         last_row = step;
         next_row = (step / row_every + 1) * row_every;
       }
@@ -447,7 +454,7 @@ int command_run_landing(const RunOptions& options, const io::SceneFile& scene) {
     progress.finish();
     write(true);  // whatever ended the run, its last state is in both files
     wall = seconds_since(start);
-    landing_writer.write_group("summary", summary_values(landing->summary(), strut_peaks, wall));
+    landing_writer.write_group("summary", summary_values(landing->summary(), strut_peaks, wall, legs));
     landing_writer.write_group(
         "ledger", ledger_values(landing->summary().ledger),
         {{"instant", coupling::to_string(landing->summary().ledger_instant)}});
@@ -497,7 +504,7 @@ int command_run_landing(const RunOptions& options, const io::SceneFile& scene) {
              "contacts at most\n",
              strut_peaks[0], strut_peaks[1], strut_peaks[2], strut_peaks[3],
              s.peak_total_strut_force, s.max_strut_contacts);
-  if (std::isnan(s.peak_buffer_force[0])) {
+  if (!legs) {
     fmt::print("  buffer force     not applicable (rigid lander: no legs)\n");
     fmt::print("  leg on cabin     not applicable (rigid lander: no legs)\n");
   } else {

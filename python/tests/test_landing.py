@@ -43,7 +43,10 @@ def write_landing(path: Path, rows: int = 50, struts: bool = True, readings: boo
     `struts`, leg 1's struts touch (a 2 kN half-sine over 5-15 ms) and the summary has the peaks
     per leg (without: a file written before the struts' columns); with `readings`, the legs'
     buffer force (the pad force capped at the honeycomb's 15 kN) and force on the cabin (0.8 of
-    the pad force, up, with a lateral 0.1) and their peaks, NaN throughout with `rigid`."""
+    the pad force, up, with a lateral 0.1) and their peaks; `rigid`: a rigid lander's file, which
+    has no such columns or peaks (it has no legs), with the metadata's fidelity "rigid"."""
+    if rigid:
+        readings = False
     columns = landing_columns(struts, readings)
     t = np.linspace(0.0, 0.02, rows)
     pulse = np.where(t < 0.01, np.sin(np.pi * t / 0.01), 0.0)
@@ -71,17 +74,13 @@ def write_landing(path: Path, rows: int = 50, struts: bool = True, readings: boo
             values[f"cabin{k}_force_z"] = 0.8 * pad
             values[f"cabin{k}_force_up"] = values[f"cabin{k}_force_z"]
             values[f"cabin{k}_force"] = np.hypot(0.1 * pad, 0.8 * pad)
-        if rigid:
-            for name, _ in columns:
-                if name.startswith(("buffer", "cabin")) and name.endswith(("_force", "_up", "_x",
-                                                                           "_y", "_z")):
-                    values[name] = np.full(rows, np.nan)
     string = h5py.string_dtype()
     with h5py.File(path, "w") as f:
         f.attrs["format"] = "touchdown-landing"
         f.attrs["format_version"] = np.int64(1)
         m = f.create_group("metadata")
-        for key, value in [("scene_file", "scenes/synthetic.yaml"), ("fidelity", "rigid"),
+        for key, value in [("scene_file", "scenes/synthetic.yaml"),
+                           ("fidelity", "rigid" if rigid else "rigid_with_buffers"),
                            ("landing_mode", "4-0"), ("status", "completed")]:
             m.attrs.create(key, value, dtype=string)
         g = f.create_group("time_series")
@@ -99,8 +98,7 @@ def write_landing(path: Path, rows: int = 50, struts: bool = True, readings: boo
         if has_readings and rows:
             for k in range(4):
                 for name in ("buffer", "cabin"):
-                    s.attrs[f"peak_{name}{k}_force"] = (np.nan if rigid else
-                                                        float(values[f"{name}{k}_force"].max()))
+                    s.attrs[f"peak_{name}{k}_force"] = float(values[f"{name}{k}_force"].max())
         ledger = f.create_group("ledger")
         for key, value in [("time", 0.005), ("E0", 1000.0), ("E1", 0.0), ("E2", 600.0),
                            ("E3", 0.0), ("E4", 400.0), ("E4_over_E0", 0.4), ("E4_measured", 400.0),
@@ -209,12 +207,13 @@ def test_landing_reader_gives_the_legs_buffer_and_cabin_forces(landing_file):
     assert peaks["cabin"] == pytest.approx(cabin.max(axis=1))
 
 
-def test_a_rigid_landing_has_nan_leg_readings_and_the_two_panel_plot(tmp_path):
-    # The rigid lander is one body: no buffers, no hinge; the columns are there, NaN.
+def test_a_rigid_landing_has_no_leg_readings_and_the_two_panel_plot(tmp_path):
+    # The rigid lander is one body: no buffers, no hinge; its file has no such columns, and the
+    # API answers NaN for them.
     path = tmp_path / "rigid_landing.h5"
     write_landing(path, rigid=True)
     landing = Landing(path)
-    assert "buffer0_force" in landing.series
+    assert "buffer0_force" not in landing.series
     assert not landing.has_leg_readings
     assert np.all(np.isnan(landing.buffer_forces())) and np.all(np.isnan(landing.cabin_forces()))
     assert np.all(np.isnan(landing.peak_leg_readings()["cabin"]))

@@ -125,7 +125,7 @@ class Landing:
     def has_leg_readings(self) -> bool:
         """True when the file has the legs' other two readings (buffer{k}_force, cabin{k}_force,
         cabin{k}_force_up, cabin{k}_force_x/_y/_z; files written before them, same format version,
-        lack them) and they apply (NaN throughout at the rigid level: no legs)."""
+        lack them, and so do the rigid lander's: it has no legs)."""
         if not all(f"buffer{k}_force" in self.series and f"cabin{k}_force" in self.series
                    for k in range(LEGS)):
             return False
