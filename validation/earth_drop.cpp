@@ -14,7 +14,7 @@
 // (leg{k}_fz), the primary strut's axial force (buffer_force{k}, the honeycomb's) and the force the
 // leg puts on the cabin at its hinge and secondary-strut corners (cabin_fz{k} vertical, cabin_f{k}
 // magnitude; lander::leg_force_on_cabin), the last two only where the lander has legs (not
-// --fidelity rigid: nan there).
+// --fidelity rigid: those columns are not written).
 //
 // The same driver runs the lunar 4-0 landing with --mass 1000 --speed 4 --gravity 1.63.
 //
@@ -781,20 +781,26 @@ int run(const Options& o) {
               soil.time.step, o.step_fraction,
               o.duration);
 
+  // The legs' buffer and cabin readings exist where the lander has jointed legs; the rigid
+  // lander's CSV has no such columns (no nan columns in the output).
+  const bool legs_jointed = lander::has_leg_joints(model);
   std::ofstream csv;
   if (!o.csv.empty()) {
     csv.open(o.csv);
     csv << "time,leg0_fz,leg1_fz,leg2_fz,leg3_fz,total_fz,cabin_vz,com_descent,pen0,pen1,pen2,pen3,"
            "stroke0,stroke1,stroke2,stroke3,buffer_force0,buffer_crush_work,broken_bonds,closure,strut_fz_total,"
-           "soil_bonded,rolling_friction,buffer_force1,buffer_force2,buffer_force3,cabin_fz0,cabin_fz1,"
-           "cabin_fz2,cabin_fz3,cabin_f0,cabin_f1,cabin_f2,cabin_f3\n";
+           "soil_bonded,rolling_friction"
+        << (legs_jointed ? ",buffer_force1,buffer_force2,buffer_force3,cabin_fz0,cabin_fz1,cabin_fz2,cabin_fz3,"
+                           "cabin_f0,cabin_f1,cabin_f2,cabin_f3"
+                         : "")
+        << "\n";
   }
   std::array<double, 4> contact_height{};
   std::array<bool, 4> touched{};
   std::array<double, 4> max_pen{}, pen{};
   std::array<double, 4> peak_fz{}, peak_buffer_force{}, peak_strut{};
-  // The leg's force on the cabin (hinge reaction + secondary struts), every step; nan without legs.
-  const bool legs_jointed = lander::has_leg_joints(model);
+  // The leg's force on the cabin (hinge reaction + secondary struts), every step; nan without legs
+  // (kept in memory only).
   const double not_applicable = std::numeric_limits<double>::quiet_NaN();
   std::array<Vec3, 4> cabin_force{};
   std::array<double, 4> buffer_force{}, peak_cabin_force{}, peak_cabin_fz{};
@@ -888,18 +894,21 @@ int run(const Options& o) {
     if (csv && (n % 4 == 0 || n == steps)) {
       const coupling::CoupledEnergy ce = landing.simulation().energy();
       csv << fmt::format("{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},"
-                         "{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{},{:.3e},{:.6e},{},{:g},"
-                         "{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}\n",
+                         "{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{},{:.3e},{:.6e},{},{:g}",
                          s.time, s.leg_force[0].z, s.leg_force[1].z, s.leg_force[2].z, s.leg_force[3].z,
                          s.total_force.z, s.cabin_velocity.z, s.impact_depth, pen[0], pen[1], pen[2],
                          pen[3], s.buffer_stroke[0], s.buffer_stroke[1], s.buffer_stroke[2],
                          s.buffer_stroke[3],
                          buffer_count > 0 ? buffer_force[0] : 0.0,  // 0 at rigid, as before
                          ce.bodies.buffer_crush_work, ce.soil.broken_bonds, s.closure_error,
-                         s.total_strut_force.z, o.bonds ? 1 : 0, o.rolling_friction, buffer_force[1],
-                         buffer_force[2], buffer_force[3], cabin_force[0].z, cabin_force[1].z,
-                         cabin_force[2].z, cabin_force[3].z, norm(cabin_force[0]), norm(cabin_force[1]),
-                         norm(cabin_force[2]), norm(cabin_force[3]));
+                         s.total_strut_force.z, o.bonds ? 1 : 0, o.rolling_friction);
+      if (legs_jointed) {
+        csv << fmt::format(",{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e},{:.6e}",
+                           buffer_force[1], buffer_force[2], buffer_force[3], cabin_force[0].z,
+                           cabin_force[1].z, cabin_force[2].z, cabin_force[3].z, norm(cabin_force[0]),
+                           norm(cabin_force[1]), norm(cabin_force[2]), norm(cabin_force[3]));
+      }
+      csv << '\n';
     }
     if (stop_code != 0) break;
     if (n % report == 0) {

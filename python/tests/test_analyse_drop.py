@@ -64,13 +64,13 @@ def test_old_run_has_leg_zeros_buffer_and_no_cabin_force():
     assert analyse_drop.readings_row('r0', d) == '| r0 | 10.0 / 10.0 | 3.0 / 3.0 | - |'
 
 
-def test_rigid_run_writes_nan_and_shows_no_leg_readings():
+def test_rigid_run_has_no_leg_reading_columns_and_shows_none():
     cols = {f'leg{k}_fz': pulse(1e4) for k in range(4)}
     cols['buffer_force0'] = [0.0] * 400  # the old column stays 0 at the rigid level
-    for k in range(1, 4):
-        cols[f'buffer_force{k}'] = [math.nan] * 400
+    d = run(cols)  # no buffer_force1..3, cabin_fz, cabin_f columns: the rigid lander has no legs
+    assert analyse_drop.leg_reading_peaks(d, 'cabin_fz') is None
+    # nan columns (files of the driver's first version) read the same
     for k in range(4):
         cols[f'cabin_fz{k}'] = [math.nan] * 400
-    d = run(cols)
-    assert analyse_drop.leg_reading_peaks(d, 'cabin_fz') is None
+    assert analyse_drop.leg_reading_peaks(run(cols), 'cabin_fz') is None
     assert analyse_drop.readings_row('rigid', d, rigid=True) == '| rigid | 10.0 / 10.0 | - | - |'
