@@ -171,6 +171,12 @@ S10_SOIL="--no-bonds --grain dimer --member-spacing 2 --placement random --young
   --rolling-friction 1.5 --rolling-model elastic_plastic"
 S10_TJ1="$S10_SOIL --stage1-stroke 0.2"
 run s10_E45_seed1        tj1_angle 0.045 1 0.05 1e-5 $S10_TJ1
+# Outcome of the s10 rows (H100, 2026-12-14; written after the runs, docs/validation.md "Session
+# 10"): c_p 177.5-177.8 m/s; beds 1-4 at 5 ms 231.5 / 103.1 / 122.2 / 89.4 kN (three beds put one
+# buffer hard into its stop; 89.4-109.1 kN outside the stop impacts), penetration 74.3 / 96.1 /
+# 79.0 / 87.6 mm (mean 84.3): beds 1 and 3 shallower and bed 1's force far above the predicted
+# ranges; half the step, the spring-dashpot faces and the flexible level as predicted; the split
+# rows 154.8 / 138.5 / 156.9 / 141.0 kN, 90 kN axial, 76.2 / 98.8 / 80.0 / 82.0 mm.
 # W5: the paper's own split (100 + 100 mm, physics.md's assumption) at the matched E: the paper's
 # simulation with the soil's modulus. PREDICTION: the first stage is used up on every leg and the
 # 90 kN second stage crushes (as in the paper's own simulation: 94 kN, 88 mm, "the two-stage buffer
