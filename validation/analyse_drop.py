@@ -13,12 +13,22 @@ measured") side by side, raw and 5 ms: the soil's force on the footpad (leg{k}_f
 strut's axial force (buffer_force{k}) and the leg's force on the cabin (cabin_fz{k}), each the
 largest over the legs. Runs written before these columns existed (only buffer_force0) and rigid
 runs (nan: no legs) show '-' where a reading is missing.
+
+A third table gives the footpad's 5 ms peak outside the buffers' stop impacts: over the legs whose
+buffer never reached its 200 mm stop, and over the others up to the moment theirs did (the stop
+is a hard spring whose impact, not the soil, then sets the pad force; docs/validation.md,
+"Session 10").
 """
 import argparse
 import csv
 import sys
 
 WINDOW_S = 5e-3
+# The buffer's whole stroke (both stages, physics.md section 4: 200 mm in all, whatever the split)
+# and how near it counts as at the stop: 0.5 mm, the hard stop's elastic entry at the stop forces
+# seen (tens of kN on ~1e8 N/m), well above the strokes' round-off.
+BUFFER_CAPACITY_M = 0.2
+STOP_MARGIN_M = 0.5e-3
 
 
 def read_summary(path):
@@ -64,6 +74,23 @@ def leg_reading_peaks(d, prefix, suffix=''):
         raw = max(raw, max(y))
         smooth = max(smooth, moving_average_peak(d['time'], y, WINDOW_S))
     return (raw, smooth) if found else None
+
+
+def peak_outside_stops(d):
+    """(5 ms peak in N, leg) of the footpads' F_z over each leg's series up to the first sample
+    at which its buffer is at the stop (stroke{k} >= capacity - margin); the whole series for a
+    leg that never gets there. None without stroke columns."""
+    best = None
+    for k in range(4):
+        stroke = d.get(f'stroke{k}')
+        if stroke is None:
+            return None
+        end = next((i for i, x in enumerate(stroke) if x >= BUFFER_CAPACITY_M - STOP_MARGIN_M),
+                   len(stroke))
+        peak = moving_average_peak(d['time'][:end], d[f'leg{k}_fz'][:end], WINDOW_S)
+        if best is None or peak > best[0]:
+            best = (peak, k)
+    return best
 
 
 def readings_row(stem, d, rigid=False):
@@ -113,6 +140,14 @@ def main():
     print('|---|---|---|---|')
     for stem, d in series.items():
         print(readings_row(stem, d, rigid=summaries[stem].get('fidelity') == 'rigid'))
+    print()
+    print('| run | footpad 5 ms outside the stop impacts (kN) | leg | legs at the stop |')
+    print('|---|---|---|---|')
+    for stem, d in series.items():
+        outside = peak_outside_stops(d)
+        at_stop = [k for k in range(4) if max(d.get(f'stroke{k}', [0.0])) >= BUFFER_CAPACITY_M - STOP_MARGIN_M]
+        cell = '- | -' if outside is None else f'{outside[0] / 1e3:.1f} | {outside[1]}'
+        print(f"| {stem.split('/')[-1]} | {cell} | {', '.join(map(str, at_stop)) or 'none'} |")
     if args.plot:
         import matplotlib
         matplotlib.use('Agg')

@@ -74,3 +74,20 @@ def test_rigid_run_has_no_leg_reading_columns_and_shows_none():
         cols[f'cabin_fz{k}'] = [math.nan] * 400
     assert analyse_drop.leg_reading_peaks(run(cols), 'cabin_fz') is None
     assert analyse_drop.readings_row('rigid', d, rigid=True) == '| rigid | 10.0 / 10.0 | - | - |'
+
+
+def test_peak_outside_stops_cuts_each_leg_at_its_stop():
+    # Leg 0 reaches the 200 mm stop at sample 200 and then carries the stop's 50 kN spike; the
+    # others never get there and peak at 10 kN. The spike is left out, leg 0's 20 kN before it is
+    # kept, and a run without stroke columns gives None.
+    n = 400
+    cols = {f'leg{k}_fz': pulse(1e4) for k in range(4)}
+    cols['leg0_fz'] = [2e4] * 200 + [5e4] * 200
+    for k in range(4):
+        cols[f'stroke{k}'] = [0.1] * n
+    cols['stroke0'] = [0.1] * 200 + [0.2] * 200
+    assert analyse_drop.peak_outside_stops(run(cols)) == pytest.approx((2e4, 0))
+    cols['stroke0'] = [0.1] * n  # no stop: the spike counts
+    assert analyse_drop.peak_outside_stops(run(cols)) == pytest.approx((5e4, 0))
+    del cols['stroke1']
+    assert analyse_drop.peak_outside_stops(run(cols)) is None
